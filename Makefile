@@ -1,0 +1,30 @@
+# Two commands do everything on a fresh machine:
+#   make demo   install vivgym and run the main job on its default configuration
+#   make test   install the test tools and run the fast test suite
+PYTHON ?= python3
+TORCH_CPU ?= torch==2.13.0
+
+.PHONY: install install-dev demo test test-slow lint bench
+
+install:
+	$(PYTHON) -m pip install --quiet "$(TORCH_CPU)"
+	$(PYTHON) -m pip install --quiet -e .
+
+install-dev:
+	$(PYTHON) -m pip install --quiet "$(TORCH_CPU)"
+	$(PYTHON) -m pip install --quiet -e ".[dev]"
+
+demo: install
+	mkdir -p results
+	vivgym modes configs/paper/fig8.yaml --count 5
+	vivgym simulate configs/paper/fig8.yaml --sigma 0 --plot results/fig8_sigma0.png
+
+test: install-dev
+	$(PYTHON) -m ruff check .
+	$(PYTHON) -m pytest -q -n 2 -m "not slow"
+
+test-slow: install-dev
+	$(PYTHON) -m pytest -q -m slow
+
+bench: install
+	vivgym bench rom

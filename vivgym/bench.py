@@ -1,0 +1,79 @@
+"""Benchmarks of the integrators, measured in one run so that ratios are meaningful."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import numpy as np
+
+from vivgym.config import load_parameter_set, with_override
+from vivgym.physics.basis import modal_basis
+from vivgym.physics.integrators import DEFAULT_STEPS_PER_PERIOD, LawsonBatch, integrate_reference
+from vivgym.physics.rom import rom_parameters
+from vivgym.simulation import initial_state
+
+__all__ = ["BENCH_CONFIG", "bench_rom"]
+
+BENCH_CONFIG = Path(__file__).resolve().parent.parent / "configs" / "paper" / "fig8.yaml"
+"""The benchmark's parameter set: paper Fig. 8 with nonlinear absorbers (γ = k)."""
+
+
+def _best_of(fn, repeats: int) -> float:
+    best = np.inf
+    for _ in range(repeats):
+        start = time.perf_counter()
+        fn()
+        best = min(best, time.perf_counter() - start)
+    return float(best)
+
+
+def bench_rom(*, naive_periods: float = 100.0, single_periods: float = 20000.0,
+              batch_size: int = 256, batch_periods: float = 2000.0, repeats: int = 3,
+              config: Path = BENCH_CONFIG) -> dict[str, float | int | str]:
+    """Simulated shedding periods per wall-clock second of three ways to integrate the ROM.
+
+    (a) ``solve_ivp(RK45, rtol=1e-6)`` on :func:`vivgym.physics.rom.rhs`; (b) the Lawson
+    integrator on one trajectory; (c) the Lawson integrator on ``batch_size`` trajectories
+    with different detunings σ ∈ [−200, 200]. All start from the same small state, after one
+    untimed warm-up call (JIT compilation); each figure is the best of ``repeats``.
+    """
+    parameter_set = load_parameter_set(config)
+    system = with_override(parameter_set.system, "absorbers.gamma", "pi**4/2.5")
+    basis = modal_basis(system)
+    sigmas = np.linspace(-200.0, 200.0, batch_size)
+    params = np.stack([rom_parameters(system, basis,
+                                      system.shedding_frequency(basis.omega, s)).vector
+                       for s in sigmas])
+    centre = rom_parameters(system, basis, basis.omega).vector
+    x0 = initial_state(system, basis)
+    period = 2.0 * np.pi / basis.omega
+
+    def naive() -> None:
+        integrate_reference(centre, x0, (0.0, naive_periods * period), method="RK45",
+                            rtol=1e-6, atol=1e-9)
+
+    single = LawsonBatch(centre, DEFAULT_STEPS_PER_PERIOD)
+    single_steps = int(single_periods * DEFAULT_STEPS_PER_PERIOD)
+    batch = LawsonBatch(params, DEFAULT_STEPS_PER_PERIOD)
+    batch_x0 = np.repeat(x0[None, :], batch_size, axis=0)
+    batch_steps = int(batch_periods * DEFAULT_STEPS_PER_PERIOD)
+    single.advance(x0[None, :], 10)
+    batch.advance(batch_x0, 10)
+
+    t_naive = _best_of(naive, repeats)
+    t_single = _best_of(lambda: single.advance(x0[None, :], single_steps), repeats)
+    t_batch = _best_of(lambda: batch.advance(batch_x0, batch_steps), repeats)
+    naive_rate = naive_periods / t_naive
+    single_rate = single_steps / DEFAULT_STEPS_PER_PERIOD / t_single
+    batch_rate = batch_size * batch_steps / DEFAULT_STEPS_PER_PERIOD / t_batch
+    return {
+        "config": str(config),
+        "steps_per_period": DEFAULT_STEPS_PER_PERIOD,
+        "batch_size": batch_size,
+        "naive_periods_per_s": naive_rate,
+        "single_periods_per_s": single_rate,
+        "batch_periods_per_s": batch_rate,
+        "single_speedup": single_rate / naive_rate,
+        "batch_speedup": batch_rate / naive_rate,
+    }

@@ -1,0 +1,304 @@
+"""Time integration of the ROM: a scipy reference and a fast batched exponential integrator.
+
+The fast integrator is the fourth-order Lawson (integrating-factor Runge–Kutta) method: the
+linear part ``L`` of the ROM (:func:`vivgym.physics.rom.linear_matrix`) is propagated exactly by
+``E = exp(L h/2)`` and only the small cubic terms are integrated by classical RK4. Structural
+and absorber oscillations, damping, the wake's linear growth and the harmonic lift are thus
+exact, whatever their frequencies; the error comes from the cubic terms alone, which lets the
+step be a sizeable fraction of a period. With ``u = e^{-Lt} x`` and ``N`` the cubic terms, one
+step is (all in the original variables)::
+
+    A1 = N(x),              X2 = E(x + h/2 A1)
+    A2 = N(X2),             X3 = E x + h/2 A2
+    A3 = N(X3),             X4 = E(E x + h A3)
+    A4 = N(X4),             x⁺ = E(E x + h/6 (E A1 + 2 A2 + 2 A3)) + h/6 A4
+
+A batch of independent trajectories, each with its own parameter vector and step, is advanced
+in one call, in parallel over trajectories.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numba
+import numpy as np
+import scipy.integrate
+import scipy.linalg
+from numpy.typing import ArrayLike, NDArray
+
+from vivgym.physics.rom import HEAD, cubic_terms, linear_matrix, rhs, state_size
+
+__all__ = [
+    "DEFAULT_STEPS_PER_PERIOD",
+    "LawsonBatch",
+    "integrate_reference",
+    "step_size",
+]
+
+DEFAULT_STEPS_PER_PERIOD = 24
+"""Lawson steps per period of the fastest linear oscillation (see the accuracy tests)."""
+
+
+def integrate_reference(p: ArrayLike, x0: ArrayLike, t_span: tuple[float, float], *,
+                        t_eval: ArrayLike | None = None, method: str = "DOP853",
+                        rtol: float = 1e-10, atol: float = 1e-12) -> scipy.integrate.OdeResult:
+    """Integrate the ROM with :func:`scipy.integrate.solve_ivp` (the reference).
+
+    Parameters
+    ----------
+    p : array_like
+        Parameter vector (:attr:`RomParameters.vector`).
+    x0 : array_like
+        Initial state ``(y, ẏ, q, q̇, v_1, v̇_1, …)``.
+    t_span : (float, float)
+        Start and end time ``τ``.
+    t_eval : array_like, optional
+        Output times.
+    method, rtol, atol
+        Passed to :func:`~scipy.integrate.solve_ivp`.
+    """
+    p = np.ascontiguousarray(p, dtype=float)
+    x0 = np.ascontiguousarray(x0, dtype=float)
+    if x0.shape != (state_size((p.shape[0] - HEAD) // 5),):
+        raise ValueError(f"x0: expected shape ({state_size((p.shape[0] - HEAD) // 5)},), "
+                         f"got {x0.shape}")
+
+    def fun(_t: float, x: NDArray) -> NDArray:
+        return rhs(x, p)
+
+    return scipy.integrate.solve_ivp(fun, t_span, x0, method=method, rtol=rtol, atol=atol,
+                                     t_eval=t_eval)
+
+
+def step_size(p: ArrayLike, steps_per_period: int = DEFAULT_STEPS_PER_PERIOD) -> NDArray:
+    """Lawson step ``h = 2π / (ω̄_s · steps_per_period)`` for each parameter vector.
+
+    The linear part is exact at any step, so the step only has to resolve what the cubic terms
+    see: the response, locked in near ``ω̄_s``.
+    """
+    p = np.atleast_2d(np.asarray(p, dtype=float))
+    return 2.0 * np.pi / (p[:, 5] * steps_per_period)
+
+
+_FAST = {"reassoc", "contract"}  # lets LLVM vectorise sums; keeps NaN/inf semantics
+
+
+@numba.njit(cache=True, inline="always", fastmath=_FAST)
+def _matvec(m: NDArray, x: NDArray, out: NDArray) -> None:
+    """``out[:, b] = m[:, :, b] @ x[:, b]`` for every column ``b`` (``d`` is even, ≥ 4)."""
+    d, width = x.shape
+    if width == 1:  # one trajectory: reduce in a register
+        for i in range(d):
+            acc = 0.0
+            for j in range(d):
+                acc += m[i, j, 0] * x[j, 0]
+            out[i, 0] = acc
+        return
+    for i in range(d):  # columns in the vectorised inner loop, two terms per pass
+        for b in range(width):
+            out[i, b] = (m[i, 0, b] * x[0, b] + m[i, 1, b] * x[1, b]
+                         + m[i, 2, b] * x[2, b] + m[i, 3, b] * x[3, b])
+        for j in range(4, d, 2):
+            for b in range(width):
+                out[i, b] += m[i, j, b] * x[j, b] + m[i, j + 1, b] * x[j + 1, b]
+
+
+@numba.njit(cache=True, inline="always", fastmath=_FAST)
+def _velocity_matvec(m: NDArray, x: NDArray, out: NDArray) -> None:
+    """As :func:`_matvec` for an ``x`` that is zero but in the velocity rows 1, 3, 5, …
+    (the cubic terms act on accelerations only)."""
+    d, width = x.shape
+    if width == 1:
+        for i in range(d):
+            acc = 0.0
+            for j in range(1, d, 2):
+                acc += m[i, j, 0] * x[j, 0]
+            out[i, 0] = acc
+        return
+    for i in range(d):
+        for b in range(width):
+            out[i, b] = m[i, 1, b] * x[1, b] + m[i, 3, b] * x[3, b]
+        for j in range(5, d, 4):
+            if j + 2 < d:
+                for b in range(width):
+                    out[i, b] += m[i, j, b] * x[j, b] + m[i, j + 2, b] * x[j + 2, b]
+            else:
+                for b in range(width):
+                    out[i, b] += m[i, j, b] * x[j, b]
+
+
+@numba.njit(cache=True, inline="always", fastmath=_FAST)
+def _lawson_step(x: NDArray, p: NDArray, e: NDArray, h: NDArray, w: NDArray) -> None:
+    """Advance the columns of ``x`` (shape (d, C)) by one Lawson-RK4 step in place.
+
+    ``p`` (P, C) parameters, ``e`` (d, d, C) propagators ``exp(L h/2)``, ``h`` (C,) steps,
+    ``w`` (8, d, C) scratch.
+    """
+    d, width = x.shape
+    a1, ex, ea1, xs, a2, a3, a4, tmp = w[0], w[1], w[2], w[3], w[4], w[5], w[6], w[7]
+    cubic_terms(x, p, a1)
+    _matvec(e, x, ex)
+    _velocity_matvec(e, a1, ea1)
+    for i in range(d):
+        for b in range(width):
+            xs[i, b] = ex[i, b] + 0.5 * h[b] * ea1[i, b]
+    cubic_terms(xs, p, a2)
+    for i in range(d):
+        for b in range(width):
+            xs[i, b] = ex[i, b] + 0.5 * h[b] * a2[i, b]
+    cubic_terms(xs, p, a3)
+    for i in range(d):
+        for b in range(width):
+            tmp[i, b] = ex[i, b] + h[b] * a3[i, b]
+    _matvec(e, tmp, xs)
+    cubic_terms(xs, p, a4)
+    for i in range(d):
+        for b in range(width):
+            tmp[i, b] = ex[i, b] + h[b] / 6.0 * (ea1[i, b] + 2.0 * a2[i, b] + 2.0 * a3[i, b])
+    _matvec(e, tmp, xs)
+    for i in range(d):
+        for b in range(width):
+            x[i, b] = xs[i, b] + h[b] / 6.0 * a4[i, b]
+
+
+@numba.njit(cache=True, parallel=True, fastmath=_FAST)
+def _lawson_chunks(x: NDArray, p: NDArray, e: NDArray, h: NDArray, n_steps: int, stride: int,
+                   records: NDArray) -> None:
+    """Advance every chunk ``x[c]`` (shape (d, C)) by ``n_steps``; chunks run in parallel."""
+    n_chunks, d, width = x.shape
+    for c in numba.prange(n_chunks):
+        w = np.empty((8, d, width))
+        xc = x[c].copy()
+        pc = p[c]
+        ec = e[c]
+        hc = h[c]
+        k = 0
+        for step in range(n_steps):
+            _lawson_step(xc, pc, ec, hc, w)
+            if stride > 0 and (step + 1) % stride == 0:
+                records[c, k] = xc
+                k += 1
+        x[c] = xc
+
+
+def _chunk(a: NDArray, width: int) -> NDArray:
+    """(B, ...) → (n_chunks, ..., width), padding with copies of the last row."""
+    batch = a.shape[0]
+    n_chunks = -(-batch // width)
+    pad = n_chunks * width - batch
+    if pad:
+        a = np.concatenate([a, np.repeat(a[-1:], pad, axis=0)])
+    a = a.reshape((n_chunks, width, *a.shape[1:]))
+    return np.ascontiguousarray(np.moveaxis(a, 1, -1))
+
+
+def _unchunk(a: NDArray, batch: int) -> NDArray:
+    """Inverse of :func:`_chunk`."""
+    a = np.moveaxis(a, -1, 1)
+    return a.reshape((-1, *a.shape[2:]))[:batch]
+
+
+@dataclass
+class LawsonBatch:
+    """A batch of ROM trajectories advanced by the Lawson-RK4 integrator.
+
+    Parameters
+    ----------
+    params : array_like, shape (B, P) or (P,)
+        One parameter vector per trajectory (:attr:`RomParameters.vector`); all must have the
+        same number of absorbers.
+    steps_per_period : int
+        Steps per period ``2π/ω̄_s`` of the shedding frequency of each trajectory.
+    chunk : int, optional
+        Trajectories advanced together in one vectorised inner loop (default 8, or 1 for a
+        single trajectory).
+
+    Notes
+    -----
+    Changing parameters (e.g. retuned absorbers) is a call to :meth:`set_params`; it
+    recomputes the steps and the propagators ``exp(L h/2)`` (microseconds per trajectory),
+    never the modal basis.
+    """
+
+    params: NDArray
+    steps_per_period: int = DEFAULT_STEPS_PER_PERIOD
+    chunk: int | None = None
+
+    def __post_init__(self) -> None:
+        if self.steps_per_period < 4:
+            raise ValueError(f"steps_per_period: must be >= 4, got {self.steps_per_period}")
+        self.set_params(self.params)
+
+    def set_params(self, params: ArrayLike, h: ArrayLike | None = None) -> None:
+        """Replace the parameter vectors and recompute steps and propagators.
+
+        Parameters
+        ----------
+        params : array_like, shape (B, P)
+            New parameter vectors (same ``B`` and number of absorbers).
+        h : array_like, optional
+            Steps to use instead of :func:`step_size`.
+        """
+        params = np.ascontiguousarray(np.atleast_2d(np.asarray(params, dtype=float)))
+        if not np.all(np.isfinite(params)):
+            raise ValueError("params: every parameter must be finite")
+        self.params = params
+        self.h = (step_size(params, self.steps_per_period) if h is None
+                  else np.broadcast_to(np.asarray(h, dtype=float), (len(params),)).copy())
+        half = np.stack([linear_matrix(row) * (0.5 * hb)
+                         for row, hb in zip(params, self.h, strict=True)])
+        width = self.chunk or (1 if len(params) == 1 else 8)
+        self._width = width
+        self._p = _chunk(params, width)
+        self._e = _chunk(scipy.linalg.expm(half), width)
+        self._h = _chunk(self.h, width)
+
+    @property
+    def batch_size(self) -> int:
+        """Number of trajectories ``B``."""
+        return self.params.shape[0]
+
+    @property
+    def dimension(self) -> int:
+        """State size ``4 + 2n``."""
+        return state_size((self.params.shape[1] - HEAD) // 5)
+
+    def advance(self, x: ArrayLike, n_steps: int, *, stride: int = 0
+                ) -> tuple[NDArray, NDArray]:
+        """Advance states ``x`` (shape ``(B, d)``) by ``n_steps`` steps of each one's ``h``.
+
+        Parameters
+        ----------
+        x : array_like, shape (B, d)
+            Initial states (not modified).
+        n_steps : int
+            Number of steps; trajectory ``b`` advances by ``n_steps * h[b]`` in time.
+        stride : int
+            Record the state every ``stride`` steps (0: record nothing).
+
+        Returns
+        -------
+        x_end : ndarray, shape (B, d)
+            Final states.
+        records : ndarray, shape (B, n_steps // stride, d)
+            States at times ``(i+1) * stride * h[b]``, ``i = 0, 1, …``.
+        """
+        x = np.atleast_2d(np.asarray(x, dtype=float))
+        if x.shape != (self.batch_size, self.dimension):
+            raise ValueError(f"x: expected shape {(self.batch_size, self.dimension)}, "
+                             f"got {x.shape}")
+        if n_steps < 0 or stride < 0:
+            raise ValueError("n_steps and stride must be >= 0")
+        xc = _chunk(x, self._width)
+        n_rec = n_steps // stride if stride > 0 else 0
+        records = np.empty((xc.shape[0], n_rec, *xc.shape[1:]))
+        _lawson_chunks(xc, self._p, self._e, self._h, int(n_steps), int(stride), records)
+        x_end = _unchunk(xc, self.batch_size)
+        if n_rec:
+            # records: (chunks, n_rec, d, width) -> (B, n_rec, d)
+            r = np.moveaxis(records, -1, 1)  # (chunks, width, n_rec, d)
+            rec_out = r.reshape((-1, n_rec, self.dimension))[: self.batch_size]
+        else:
+            rec_out = np.empty((self.batch_size, 0, self.dimension))
+        return x_end, np.ascontiguousarray(rec_out)
