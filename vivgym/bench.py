@@ -51,7 +51,7 @@ def bench_rom(*, naive_periods: float = 100.0, single_periods: float = 20000.0,
 
     def naive() -> None:
         integrate_reference(centre, x0, (0.0, naive_periods * period), method="RK45",
-                            rtol=1e-6, atol=1e-9)
+                            rtol=1e-6, atol=1e-6)  # solve_ivp's default atol
 
     single = LawsonBatch(centre, DEFAULT_STEPS_PER_PERIOD)
     single_steps = int(single_periods * DEFAULT_STEPS_PER_PERIOD)

@@ -36,7 +36,7 @@ __all__ = [
     "step_size",
 ]
 
-DEFAULT_STEPS_PER_PERIOD = 24
+DEFAULT_STEPS_PER_PERIOD = 20
 """Lawson steps per period of the fastest linear oscillation (see the accuracy tests)."""
 
 
@@ -85,101 +85,109 @@ _FAST = {"reassoc", "contract"}  # lets LLVM vectorise sums; keeps NaN/inf seman
 
 
 @numba.njit(cache=True, inline="always", fastmath=_FAST)
-def _matvec(m: NDArray, x: NDArray, out: NDArray) -> None:
-    """``out[:, b] = m[:, :, b] @ x[:, b]`` for every column ``b`` (``d`` is even, ≥ 4)."""
-    d, width = x.shape
-    if width == 1:  # one trajectory: reduce in a register
-        for i in range(d):
-            acc = 0.0
-            for j in range(d):
-                acc += m[i, j, 0] * x[j, 0]
-            out[i, 0] = acc
-        return
-    for i in range(d):  # columns in the vectorised inner loop, two terms per pass
-        for b in range(width):
-            out[i, b] = (m[i, 0, b] * x[0, b] + m[i, 1, b] * x[1, b]
-                         + m[i, 2, b] * x[2, b] + m[i, 3, b] * x[3, b])
-        for j in range(4, d, 2):
-            for b in range(width):
-                out[i, b] += m[i, j, b] * x[j, b] + m[i, j + 1, b] * x[j + 1, b]
+def _matvec(m: NDArray, x: NDArray, out: NDArray, width: int, d: int) -> None:
+    """``out[:, b] = m[:, :, b] @ x[:, b]`` for every column ``b``.
 
-
-@numba.njit(cache=True, inline="always", fastmath=_FAST)
-def _velocity_matvec(m: NDArray, x: NDArray, out: NDArray) -> None:
-    """As :func:`_matvec` for an ``x`` that is zero but in the velocity rows 1, 3, 5, …
-    (the cubic terms act on accelerations only)."""
-    d, width = x.shape
-    if width == 1:
-        for i in range(d):
-            acc = 0.0
-            for j in range(1, d, 2):
-                acc += m[i, j, 0] * x[j, 0]
-            out[i, 0] = acc
-        return
+    Compiled with constant ``width`` and ``d``: the sum over ``j`` unrolls into registers and
+    the loop over columns vectorises.
+    """
     for i in range(d):
         for b in range(width):
-            out[i, b] = m[i, 1, b] * x[1, b] + m[i, 3, b] * x[3, b]
-        for j in range(5, d, 4):
-            if j + 2 < d:
-                for b in range(width):
-                    out[i, b] += m[i, j, b] * x[j, b] + m[i, j + 2, b] * x[j + 2, b]
-            else:
-                for b in range(width):
-                    out[i, b] += m[i, j, b] * x[j, b]
+            acc = 0.0
+            for j in range(d):
+                acc += m[i, j, b] * x[j, b]
+            out[i, b] = acc
 
 
 @numba.njit(cache=True, inline="always", fastmath=_FAST)
-def _lawson_step(x: NDArray, p: NDArray, e: NDArray, h: NDArray, w: NDArray) -> None:
+def _velocity_matvec(m: NDArray, x: NDArray, out: NDArray, width: int, d: int) -> None:
+    """As :func:`_matvec` for an ``x`` that is zero but in the velocity rows 1, 3, 5, …
+    (the cubic terms act on accelerations only)."""
+    for i in range(d):
+        for b in range(width):
+            acc = 0.0
+            for j in range(1, d, 2):
+                acc += m[i, j, b] * x[j, b]
+            out[i, b] = acc
+
+
+@numba.njit(cache=True, inline="always", fastmath=_FAST)
+def _lawson_step(x: NDArray, p: NDArray, e: NDArray, h: NDArray, w: NDArray,
+                 width: int, n: int) -> None:
     """Advance the columns of ``x`` (shape (d, C)) by one Lawson-RK4 step in place.
 
     ``p`` (P, C) parameters, ``e`` (d, d, C) propagators ``exp(L h/2)``, ``h`` (C,) steps,
     ``w`` (8, d, C) scratch.
     """
-    d, width = x.shape
+    d = 4 + 2 * n
     a1, ex, ea1, xs, a2, a3, a4, tmp = w[0], w[1], w[2], w[3], w[4], w[5], w[6], w[7]
-    cubic_terms(x, p, a1)
-    _matvec(e, x, ex)
-    _velocity_matvec(e, a1, ea1)
+    cubic_terms(x, p, a1, width, n)
+    _matvec(e, x, ex, width, d)
+    _velocity_matvec(e, a1, ea1, width, d)
     for i in range(d):
         for b in range(width):
             xs[i, b] = ex[i, b] + 0.5 * h[b] * ea1[i, b]
-    cubic_terms(xs, p, a2)
+    cubic_terms(xs, p, a2, width, n)
     for i in range(d):
         for b in range(width):
             xs[i, b] = ex[i, b] + 0.5 * h[b] * a2[i, b]
-    cubic_terms(xs, p, a3)
+    cubic_terms(xs, p, a3, width, n)
     for i in range(d):
         for b in range(width):
             tmp[i, b] = ex[i, b] + h[b] * a3[i, b]
-    _matvec(e, tmp, xs)
-    cubic_terms(xs, p, a4)
+    _matvec(e, tmp, xs, width, d)
+    cubic_terms(xs, p, a4, width, n)
     for i in range(d):
         for b in range(width):
             tmp[i, b] = ex[i, b] + h[b] / 6.0 * (ea1[i, b] + 2.0 * a2[i, b] + 2.0 * a3[i, b])
-    _matvec(e, tmp, xs)
+    _matvec(e, tmp, xs, width, d)
     for i in range(d):
         for b in range(width):
             x[i, b] = xs[i, b] + h[b] / 6.0 * a4[i, b]
 
 
-@numba.njit(cache=True, parallel=True, fastmath=_FAST)
-def _lawson_chunks(x: NDArray, p: NDArray, e: NDArray, h: NDArray, n_steps: int, stride: int,
-                   records: NDArray) -> None:
-    """Advance every chunk ``x[c]`` (shape (d, C)) by ``n_steps``; chunks run in parallel."""
-    n_chunks, d, width = x.shape
-    for c in numba.prange(n_chunks):
-        w = np.empty((8, d, width))
-        xc = x[c].copy()
-        pc = p[c]
-        ec = e[c]
-        hc = h[c]
-        k = 0
-        for step in range(n_steps):
-            _lawson_step(xc, pc, ec, hc, w)
-            if stride > 0 and (step + 1) % stride == 0:
-                records[c, k] = xc
-                k += 1
-        x[c] = xc
+def _make_chunk_kernel(width: int, n: int):
+    """Compile the parallel chunk loop for chunks of ``width`` columns and ``n`` absorbers.
+
+    Both are closure constants, so every inner loop has constant bounds (fully unrolled over
+    the state, vectorised over columns without remainders). Numba caches the machine code of
+    each combination on disk.
+    """
+    d = 4 + 2 * n
+
+    @numba.njit(cache=True, parallel=True, fastmath=_FAST)
+    def kernel(x: NDArray, p: NDArray, e: NDArray, h: NDArray, n_steps: int, stride: int,
+               records: NDArray) -> None:
+        n_chunks = x.shape[0]
+        for c in numba.prange(n_chunks):
+            w = np.empty((8, d, width))
+            xc = x[c].copy()
+            pc = p[c]
+            ec = e[c]
+            hc = h[c]
+            k = 0
+            countdown = stride
+            for _ in range(n_steps):
+                _lawson_step(xc, pc, ec, hc, w, width, n)
+                countdown -= 1
+                if countdown == 0:  # never true when stride == 0
+                    records[c, k] = xc
+                    k += 1
+                    countdown = stride
+            x[c] = xc
+
+    return kernel
+
+
+_KERNELS: dict[tuple[int, int], object] = {}
+
+
+def _chunk_kernel(width: int, n: int):
+    """The compiled kernel for (``width``, ``n``), made on first use."""
+    key = (width, n)
+    if key not in _KERNELS:
+        _KERNELS[key] = _make_chunk_kernel(width, n)
+    return _KERNELS[key]
 
 
 def _chunk(a: NDArray, width: int) -> NDArray:
@@ -210,9 +218,6 @@ class LawsonBatch:
         same number of absorbers.
     steps_per_period : int
         Steps per period ``2π/ω̄_s`` of the shedding frequency of each trajectory.
-    chunk : int, optional
-        Trajectories advanced together in one vectorised inner loop (default 8, or 1 for a
-        single trajectory).
 
     Notes
     -----
@@ -223,7 +228,6 @@ class LawsonBatch:
 
     params: NDArray
     steps_per_period: int = DEFAULT_STEPS_PER_PERIOD
-    chunk: int | None = None
 
     def __post_init__(self) -> None:
         if self.steps_per_period < 4:
@@ -248,7 +252,7 @@ class LawsonBatch:
                   else np.broadcast_to(np.asarray(h, dtype=float), (len(params),)).copy())
         half = np.stack([linear_matrix(row) * (0.5 * hb)
                          for row, hb in zip(params, self.h, strict=True)])
-        width = self.chunk or (1 if len(params) == 1 else 8)
+        width = 1 if len(params) == 1 else 8 if len(params) <= 128 else 64
         self._width = width
         self._p = _chunk(params, width)
         self._e = _chunk(scipy.linalg.expm(half), width)
@@ -293,7 +297,8 @@ class LawsonBatch:
         xc = _chunk(x, self._width)
         n_rec = n_steps // stride if stride > 0 else 0
         records = np.empty((xc.shape[0], n_rec, *xc.shape[1:]))
-        _lawson_chunks(xc, self._p, self._e, self._h, int(n_steps), int(stride), records)
+        kernel = _chunk_kernel(self._width, (self.dimension - 4) // 2)
+        kernel(xc, self._p, self._e, self._h, int(n_steps), int(stride), records)
         x_end = _unchunk(xc, self.batch_size)
         if n_rec:
             # records: (chunks, n_rec, d, width) -> (B, n_rec, d)

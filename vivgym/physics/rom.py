@@ -171,7 +171,7 @@ def rom_parameters(system: System, basis: ModalBasis, omega_s: float) -> RomPara
 
 
 @numba.njit(cache=True, inline="always")
-def linear_terms(x: NDArray, p: NDArray, out: NDArray) -> None:
+def linear_terms(x: NDArray, p: NDArray, out: NDArray, columns: int, n: int) -> None:
     """Write the linear part of ``ẋ`` into ``out`` (every term but the cubic ones).
 
     Parameters
@@ -182,13 +182,15 @@ def linear_terms(x: NDArray, p: NDArray, out: NDArray) -> None:
         Their parameter vectors as columns.
     out : ndarray, shape (d, C)
         Output, overwritten.
+    columns, n : int
+        ``C`` and the number of absorbers, passed explicitly so that a caller compiled for
+        fixed values gets constant loop bounds.
     """
-    n = (p.shape[0] - HEAD) // 5
-    for b in range(x.shape[1]):
+    for b in range(columns):
         out[1, b] = p[4, b] * x[2, b] - p[1, b] * x[1, b] - p[2, b] * x[0, b]
     for i in range(n):
         base = HEAD + 5 * i
-        for b in range(x.shape[1]):
+        for b in range(columns):
             yp = p[base, b]
             r = yp * x[0, b] - x[4 + 2 * i, b]
             rd = yp * x[1, b] - x[5 + 2 * i, b]
@@ -196,7 +198,7 @@ def linear_terms(x: NDArray, p: NDArray, out: NDArray) -> None:
             out[1, b] -= yp * reaction
             out[4 + 2 * i, b] = x[5 + 2 * i, b]
             out[5 + 2 * i, b] = reaction * p[base + 1, b]
-    for b in range(x.shape[1]):
+    for b in range(columns):
         ws = p[5, b]
         out[0, b] = x[1, b]
         out[1, b] *= p[0, b]
@@ -206,13 +208,12 @@ def linear_terms(x: NDArray, p: NDArray, out: NDArray) -> None:
 
 
 @numba.njit(cache=True, inline="always")
-def cubic_terms(x: NDArray, p: NDArray, out: NDArray) -> None:
+def cubic_terms(x: NDArray, p: NDArray, out: NDArray, columns: int, n: int) -> None:
     """Write the cubic part of ``ẋ`` (stretching, absorber cubic springs, wake saturation).
 
     Same layout as :func:`linear_terms`. Only the velocity rows 1, 3, 5, … are nonzero.
     """
-    n = (p.shape[0] - HEAD) // 5
-    for b in range(x.shape[1]):
+    for b in range(columns):
         y = x[0, b]
         out[0, b] = 0.0
         out[1, b] = -p[3, b] * y * y * y
@@ -221,14 +222,14 @@ def cubic_terms(x: NDArray, p: NDArray, out: NDArray) -> None:
         out[3, b] = -4.0 * p[10, b] * p[5, b] * p[6, b] * p[8, b] * q * q * x[3, b]
     for i in range(n):
         base = HEAD + 5 * i
-        for b in range(x.shape[1]):
+        for b in range(columns):
             yp = p[base, b]
             r = yp * x[0, b] - x[4 + 2 * i, b]
             reaction = p[base + 3, b] * r * r * r
             out[1, b] -= yp * reaction
             out[4 + 2 * i, b] = 0.0
             out[5 + 2 * i, b] = reaction * p[base + 1, b]
-    for b in range(x.shape[1]):
+    for b in range(columns):
         out[1, b] *= p[0, b]
 
 
@@ -240,8 +241,9 @@ def rhs(x: NDArray, p: NDArray) -> NDArray:
     p2 = p.reshape((p.shape[0], -1))
     out = np.empty_like(x2)
     tmp = np.empty_like(x2)
-    linear_terms(x2, p2, out)
-    cubic_terms(x2, p2, tmp)
+    n = (p.shape[0] - HEAD) // 5
+    linear_terms(x2, p2, out, x2.shape[1], n)
+    cubic_terms(x2, p2, tmp, x2.shape[1], n)
     out += tmp
     return out.reshape(x.shape)
 
@@ -258,7 +260,7 @@ def linear_matrix(p: NDArray) -> NDArray[np.float64]:
     d = state_size((p.shape[0] - HEAD) // 5)
     units = np.eye(d)
     matrix = np.empty((d, d))
-    linear_terms(units, np.repeat(p[:, None], d, axis=1), matrix)
+    linear_terms(units, np.repeat(p[:, None], d, axis=1), matrix, d, (d - 4) // 2)
     return matrix
 
 
