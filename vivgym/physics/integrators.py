@@ -294,7 +294,7 @@ class LawsonBatch:
                              f"got {x.shape}")
         if n_steps < 0 or stride < 0:
             raise ValueError("n_steps and stride must be >= 0")
-        xc = _chunk(x, self._width)
+        xc = np.array(_chunk(x, self._width))  # a copy: the caller's array stays as it was
         n_rec = n_steps // stride if stride > 0 else 0
         records = np.empty((xc.shape[0], n_rec, *xc.shape[1:]))
         kernel = _chunk_kernel(self._width, (self.dimension - 4) // 2)
