@@ -60,7 +60,7 @@ CASES = [
 
 
 @pytest.mark.parametrize(("s", "absorbers"), CASES)
-def test_frequencies_match_independent_rayleigh_ritz(s: float, absorbers) -> None:  # noqa: ANN001
+def test_frequencies_match_independent_rayleigh_ritz(s: float, absorbers: tuple) -> None:
     count = 12
     ours = natural_frequencies(s, absorbers, count)
     reference = extrapolated_frequencies(s, [a.__dict__ for a in absorbers], count)
@@ -117,7 +117,7 @@ def test_mode_at_a_node_of_every_absorber_is_the_bare_mode() -> None:
 
 
 @pytest.mark.parametrize(("s", "absorbers"), CASES[:4])
-def test_mode_shapes_satisfy_boundary_and_jump_conditions(s: float, absorbers) -> None:  # noqa: ANN001
+def test_mode_shapes_satisfy_boundary_and_jump_conditions(s: float, absorbers: tuple) -> None:
     for omega in natural_frequencies(s, absorbers, 4):
         shape = mode_shape(omega, s, absorbers)
         scale = max(1.0, shape.b ** 3)

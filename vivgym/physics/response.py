@@ -71,7 +71,21 @@ def extrema(t: ArrayLike, u: ArrayLike, du: ArrayLike, ddu: ArrayLike
     curve = _quintic_hermite(u[i], u[i + 1], h * du[i], h * du[i + 1], h * h * ddu[i],
                              h * h * ddu[i + 1], _GRID)
     is_max = du[i] > du[i + 1]
-    return curve[is_max].max(axis=1), curve[~is_max].min(axis=1)
+    return _vertex(curve[is_max]), -_vertex(-curve[~is_max])
+
+
+def _vertex(rows: NDArray) -> NDArray:
+    """Maximum of each row of finely sampled smooth curves, refined by the parabola through
+    the largest sample and its neighbours."""
+    if rows.size == 0:
+        return np.empty(0)
+    k = np.clip(np.argmax(rows, axis=1), 1, rows.shape[1] - 2)
+    r = np.arange(rows.shape[0])
+    left, mid, right = rows[r, k - 1], rows[r, k], rows[r, k + 1]
+    curvature = left - 2.0 * mid + right
+    with np.errstate(divide="ignore", invalid="ignore"):
+        vertex = mid - 0.125 * (right - left) ** 2 / curvature
+    return np.where(curvature < 0.0, np.maximum(vertex, rows.max(axis=1)), rows.max(axis=1))
 
 
 def oscillation_amplitude(t: ArrayLike, u: ArrayLike, du: ArrayLike, ddu: ArrayLike) -> float:

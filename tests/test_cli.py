@@ -1,0 +1,124 @@
+"""The command line as a user runs it: ``vivgym modes | simulate | bench``."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from vivgym.bench import bench_rom
+from vivgym.cli.main import main
+from vivgym.physics.beam import bare_frequency
+
+ROOT = Path(__file__).resolve().parent.parent
+PAPER_CONFIGS = sorted((ROOT / "configs" / "paper").glob("fig*.yaml"))
+
+
+def run_json(capsys: pytest.CaptureFixture[str], *argv: str) -> dict:
+    assert main(list(argv)) == 0
+    return json.loads(capsys.readouterr().out)
+
+
+def test_console_script_is_installed() -> None:
+    result = subprocess.run([sys.executable, "-m", "vivgym.cli.main", "--help"],
+                            capture_output=True, text=True, check=True)
+    assert "modes" in result.stdout and "simulate" in result.stdout
+
+
+@pytest.mark.parametrize("config", PAPER_CONFIGS, ids=lambda p: p.stem)
+def test_modes_runs_on_every_paper_config(config: Path,
+                                          capsys: pytest.CaptureFixture[str]) -> None:
+    out = run_json(capsys, "modes", str(config), "--count", "4", "--json")
+    omega = np.array(out["omega"])
+    assert len(omega) == 4 and np.all(np.diff(omega) > 0)
+    for row in out["integrals"]:
+        assert row["b1"] == pytest.approx(1.0, rel=1e-12)
+        assert row["residual"] < 1e-12
+        assert len(row["y_absorbers"]) == out["n_absorbers"]
+
+
+def test_modes_without_absorbers_is_the_bare_beam(tmp_path: Path,
+                                                  capsys: pytest.CaptureFixture[str]) -> None:
+    config = tmp_path / "bare.yaml"
+    config.write_text("cable: {s: 2, lam: 1, mu: 0, f_L: 0, alpha: 0}\n"
+                      "wake: {G: 0, C_L0: 0, F: 0}\n")
+    out = run_json(capsys, "modes", str(config), "--count", "6", "--json")
+    np.testing.assert_allclose(out["omega"], bare_frequency(np.arange(1, 7), 2.0), rtol=1e-13)
+    # √2 sin jπξ: ∫Y'² = (jπ)², ∫Y⁴ = 3/2, Y(0.5) = ±√2 for odd j
+    np.testing.assert_allclose([r["b2"] for r in out["integrals"]],
+                               (np.arange(1, 7) * np.pi) ** 2, rtol=1e-10)
+    np.testing.assert_allclose([r["b12"] for r in out["integrals"]], 1.5, rtol=1e-10)
+    assert out["integrals"][0]["y_midspan"] == pytest.approx(np.sqrt(2), rel=1e-12)
+
+
+@pytest.mark.parametrize("config", PAPER_CONFIGS, ids=lambda p: p.stem)
+def test_simulate_runs_on_every_paper_config(config: Path,
+                                             capsys: pytest.CaptureFixture[str]) -> None:
+    out = run_json(capsys, "simulate", str(config), "--sigma", "10", "--duration", "300",
+                   "--json")
+    for key in ("amplitude_midspan", "amplitude_y", "amplitude_q", "frequency", "steady"):
+        assert key in out
+    assert np.isfinite(out["amplitude_midspan"]) and out["amplitude_midspan"] > 0
+    assert out["frequency"] == pytest.approx(out["omega_s"], rel=0.05)
+    assert out["omega_s"] == pytest.approx(out["omega_y"] + out["epsilon"] ** 2 * 10, rel=1e-14)
+
+
+def test_simulate_reaches_steady_state_and_plots(tmp_path: Path,
+                                                 capsys: pytest.CaptureFixture[str]) -> None:
+    plot = tmp_path / "history.png"
+    out = run_json(capsys, "simulate", str(ROOT / "configs/paper/fig8.yaml"), "--sigma", "0",
+                   "--json", "--plot", str(plot))
+    assert out["steady"] is True and out["notes"] == []
+    # midspan amplitude is |Y(0.5)| times the modal amplitude
+    assert out["amplitude_midspan"] == pytest.approx(1.39968 * out["amplitude_y"], rel=1e-5)
+    assert plot.stat().st_size > 10_000
+
+
+def test_simulate_says_when_steady_state_was_not_reached(
+        capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["simulate", str(ROOT / "configs/paper/fig8.yaml"), "--sigma", "0",
+                 "--duration", "50"]) == 0
+    captured = capsys.readouterr()
+    assert "NOT steady" in captured.out
+    assert "steady state not reached" in captured.err
+
+
+@pytest.mark.parametrize(("yaml_text", "message"), [
+    ("cable: {s: 2, lam: 1, mu: 0, f_L: 0, alpha: 0, sx: 3}\nwake: {G: 0, C_L0: 0, F: 0}\n",
+     "cable.sx: unknown key"),
+    ("cable: {s: 2, lam: 1, mu: 0, f_L: 0, alpha: 0}\nwake: {G: 0, C_L0: 0, F: 0}\n"
+     "absorbers: [{xi: 1.2, alpha1: 0, alpha2: 0.2, k: 1}]\n", "absorbers[0].xi"),
+    ("cable: {s: 2, lam: 1, mu: 0, f_L: 0, alpha: 0}\nwake: {G: 0, C_L0: 0, F: 0}\n"
+     "absorbers: [{xi: 0.5, alpha1: 0, alpha2: 0, k: 1}]\n", "absorbers[0].alpha2"),
+    ("cable: {s: 2, lam: 1, mu: .nan, f_L: 0, alpha: 0}\nwake: {G: 0, C_L0: 0, F: 0}\n",
+     "cable.mu: must be finite"),
+])
+def test_bad_configs_exit_2_naming_the_key(tmp_path: Path, yaml_text: str, message: str,
+                                           capsys: pytest.CaptureFixture[str]) -> None:
+    config = tmp_path / "bad.yaml"
+    config.write_text(yaml_text)
+    assert main(["modes", str(config)]) == 2
+    assert message in capsys.readouterr().err
+
+
+def test_bad_arguments_are_reported(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["modes", str(ROOT / "configs/paper/fig8.yaml"), "--count", "0"]) == 2
+    assert "--count" in capsys.readouterr().err
+    assert main(["simulate", str(ROOT / "configs/paper/fig8.yaml"), "--sigma", "0",
+                 "--duration", "-1"]) == 2
+    assert "duration" in capsys.readouterr().err
+    assert main(["modes", str(ROOT / "configs/paper/missing.yaml")]) == 2
+    assert "cannot read" in capsys.readouterr().err
+
+
+def test_bench_reports_the_three_rates() -> None:
+    result = bench_rom(naive_periods=5, single_periods=200, batch_size=16, batch_periods=20,
+                       repeats=1)
+    for key in ("naive_periods_per_s", "single_periods_per_s", "batch_periods_per_s"):
+        assert result[key] > 0
+    # even on a loaded machine the compiled integrator beats solve_ivp by a wide margin
+    assert result["single_periods_per_s"] > 20 * result["naive_periods_per_s"]
