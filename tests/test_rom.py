@@ -190,13 +190,17 @@ def test_batch_trajectories_match_single_runs() -> None:
     x0 = initial_state(system, basis)
     batch = LawsonBatch(vectors)
     x_batch, _ = batch.advance(np.repeat(x0[None, :], 3, axis=0), 2000)
+    big = LawsonBatch(np.repeat(vectors, 100, axis=0))  # the wide (64-column) kernel
+    x_big, _ = big.advance(np.repeat(x0[None, :], 300, axis=0), 2000)
     for i in range(3):
         single = LawsonBatch(vectors[i])
         x_single, _ = single.advance(x0[None, :], 2000)
         np.testing.assert_allclose(x_batch[i], x_single[0], rtol=1e-10, atol=1e-14)
+        np.testing.assert_allclose(x_big[100 * i:100 * (i + 1)], np.repeat(x_single, 100, 0),
+                                   rtol=1e-10, atol=1e-14)
 
 
-def _fast_vs_reference(system: System, sigma: float) -> float:
+def _fast_vs_reference(system: System, sigma: float, precision: str = "float64") -> float:
     """Relative difference of the steady cable amplitude: Lawson (default step) against
     solve_ivp(DOP853, rtol=1e-10), over the same 400 periods from the same near-steady state."""
     basis = modal_basis(system)
@@ -204,7 +208,7 @@ def _fast_vs_reference(system: System, sigma: float) -> float:
     p = rom_parameters(system, basis, omega_s).vector
     warm = LawsonBatch(p, 64)
     x, _ = warm.advance(initial_state(system, basis)[None, :], 64 * 3000)
-    fast = LawsonBatch(p)
+    fast = LawsonBatch(p, precision=precision)
     spp = fast.steps_per_period
     x_end, _ = fast.advance(x, spp * 360)
     _, rec = fast.advance(x_end, spp * 40, stride=1)
@@ -218,15 +222,19 @@ def _fast_vs_reference(system: System, sigma: float) -> float:
     return a_fast / a_ref - 1.0
 
 
+@pytest.mark.parametrize("precision", ["float64", "float32"])
 @pytest.mark.parametrize(("gamma", "sigma"), [("0", -100.0), ("pi**4/2.5", 0.0)])
-def test_fast_integrator_steady_amplitude_within_0_1_percent(gamma: str, sigma: float) -> None:
+def test_fast_integrator_steady_amplitude_within_0_1_percent(gamma: str, sigma: float,
+                                                             precision: str) -> None:
     system = with_override(paper("fig8"), "absorbers.gamma", gamma)
-    assert abs(_fast_vs_reference(system, sigma)) < 1e-3
+    assert abs(_fast_vs_reference(system, sigma, precision)) < 1e-3
 
 
 @pytest.mark.slow
+@pytest.mark.parametrize("precision", ["float64", "float32"])
 @pytest.mark.parametrize("gamma", ["0", "pi**4/5", "pi**4/2.5", "2*pi**4/2.5"])
 @pytest.mark.parametrize("sigma", [-200.0, -100.0, -50.0, 0.0, 50.0, 100.0, 200.0])
-def test_fast_integrator_accuracy_over_the_fig8_sweep(gamma: str, sigma: float) -> None:
+def test_fast_integrator_accuracy_over_the_fig8_sweep(gamma: str, sigma: float,
+                                                      precision: str) -> None:
     system = with_override(paper("fig8"), "absorbers.gamma", gamma)
-    assert abs(_fast_vs_reference(system, sigma)) < 1e-3
+    assert abs(_fast_vs_reference(system, sigma, precision)) < 1e-3

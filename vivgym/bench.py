@@ -33,10 +33,14 @@ def bench_rom(*, naive_periods: float = 100.0, single_periods: float = 20000.0,
               config: Path = BENCH_CONFIG) -> dict[str, float | int | str]:
     """Simulated shedding periods per wall-clock second of three ways to integrate the ROM.
 
-    (a) ``solve_ivp(RK45, rtol=1e-6)`` on :func:`vivgym.physics.rom.rhs`; (b) the Lawson
-    integrator on one trajectory; (c) the Lawson integrator on ``batch_size`` trajectories
-    with different detunings σ ∈ [−200, 200]. All start from the same small state, after one
-    untimed warm-up call (JIT compilation); each figure is the best of ``repeats``.
+    (a) ``solve_ivp(RK45, rtol=1e-6)`` (other arguments at their defaults) on
+    :func:`vivgym.physics.rom.rhs`; (b) the Lawson integrator on one trajectory (float64);
+    (c) the Lawson integrator on ``batch_size`` trajectories with different detunings
+    σ ∈ [−200, 200], in float32 (the batch/vector-environment setting) and, for reference, in
+    float64. All start from the same small state, after one untimed warm-up call (JIT
+    compilation); each figure is the best of ``repeats``. The default step (20 per period)
+    keeps the steady amplitude within 0.1 % of DOP853 at rtol 1e-10 in both precisions
+    (``tests/test_rom.py``).
     """
     parameter_set = load_parameter_set(config)
     system = with_override(parameter_set.system, "absorbers.gamma", "pi**4/2.5")
@@ -55,25 +59,32 @@ def bench_rom(*, naive_periods: float = 100.0, single_periods: float = 20000.0,
 
     single = LawsonBatch(centre, DEFAULT_STEPS_PER_PERIOD)
     single_steps = int(single_periods * DEFAULT_STEPS_PER_PERIOD)
-    batch = LawsonBatch(params, DEFAULT_STEPS_PER_PERIOD)
+    batch = LawsonBatch(params, DEFAULT_STEPS_PER_PERIOD, precision="float32")
+    batch64 = LawsonBatch(params, DEFAULT_STEPS_PER_PERIOD)
     batch_x0 = np.repeat(x0[None, :], batch_size, axis=0)
     batch_steps = int(batch_periods * DEFAULT_STEPS_PER_PERIOD)
     single.advance(x0[None, :], 10)
     batch.advance(batch_x0, 10)
+    batch64.advance(batch_x0, 10)
 
     t_naive = _best_of(naive, repeats)
     t_single = _best_of(lambda: single.advance(x0[None, :], single_steps), repeats)
     t_batch = _best_of(lambda: batch.advance(batch_x0, batch_steps), repeats)
+    t_batch64 = _best_of(lambda: batch64.advance(batch_x0, batch_steps), repeats)
     naive_rate = naive_periods / t_naive
     single_rate = single_steps / DEFAULT_STEPS_PER_PERIOD / t_single
     batch_rate = batch_size * batch_steps / DEFAULT_STEPS_PER_PERIOD / t_batch
+    batch64_rate = batch_size * batch_steps / DEFAULT_STEPS_PER_PERIOD / t_batch64
     return {
         "config": str(config),
         "steps_per_period": DEFAULT_STEPS_PER_PERIOD,
         "batch_size": batch_size,
+        "batch_precision": "float32",
         "naive_periods_per_s": naive_rate,
         "single_periods_per_s": single_rate,
         "batch_periods_per_s": batch_rate,
+        "batch_float64_periods_per_s": batch64_rate,
         "single_speedup": single_rate / naive_rate,
         "batch_speedup": batch_rate / naive_rate,
+        "batch_float64_speedup": batch64_rate / naive_rate,
     }

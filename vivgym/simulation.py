@@ -100,8 +100,9 @@ def simulate_steady(system: System, sigma: float, *, duration: float | None = No
     The run proceeds in windows of ``max(200 periods, T_slow/2)`` (``T_slow`` from
     :func:`slow_time_scale`); each window ends with ``measure_periods`` periods sampled at
     every step, from which amplitude and frequency are measured. The response is *steady* when
-    the amplitudes of the cable and wake and the frequency change by less than ``tolerance``
-    (relative) over two successive windows.
+    the cable amplitude, the wake amplitude and the frequency have each changed by less than
+    ``tolerance`` (relative) from one window to the next twice in a row (three windows that
+    agree). A frequency that cannot be measured (no oscillation) is left out of the test.
 
     Parameters
     ----------
@@ -169,6 +170,8 @@ def simulate_steady(system: System, sigma: float, *, duration: float | None = No
         x, rec = integrator.advance(x, measure_steps, stride=1)
         w_t = t + h * np.arange(1, measure_steps + 1)
         w_x = rec[0]
+        hist_t.append(w_t[stride - 1::stride])
+        hist_x.append(w_x[stride - 1::stride])
         t += measure_steps * h
         if not np.all(np.isfinite(x)):
             break
@@ -192,8 +195,9 @@ def simulate_steady(system: System, sigma: float, *, duration: float | None = No
         notes.append("the integration diverged (non-finite state)")
     if not steady:
         notes.append(f"steady state not reached within tau = {t:.6g} "
-                     f"({t / period:.0f} shedding periods): the amplitude still changes by "
-                     f"more than {tolerance:g} between windows; pass a longer --duration")
+                     f"({t / period:.0f} shedding periods): amplitude or frequency still "
+                     f"changes by more than {tolerance:g} between windows; pass a longer "
+                     f"--duration")
     amp_abs = []
     for i in range(system.n_absorbers):
         amp_abs.append(_measure(w_t, w_x, p, 4 + 2 * i)[0] if len(w_t) else np.nan)

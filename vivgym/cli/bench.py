@@ -22,8 +22,11 @@ def _run(args: argparse.Namespace) -> int:
     print(f"  (a) solve_ivp RK45 rtol=1e-6      {result['naive_periods_per_s']:>14,.0f}")
     print(f"  (b) Lawson, one trajectory        {result['single_periods_per_s']:>14,.0f}"
           f"   {result['single_speedup']:8.0f}x (a)")
-    print(f"  (c) Lawson, batch of {result['batch_size']:<4d}         "
+    print(f"  (c) Lawson, batch of {result['batch_size']:<4d} float32 "
           f"{result['batch_periods_per_s']:>14,.0f}   {result['batch_speedup']:8.0f}x (a)")
+    print(f"      Lawson, batch of {result['batch_size']:<4d} float64 "
+          f"{result['batch_float64_periods_per_s']:>14,.0f}   "
+          f"{result['batch_float64_speedup']:8.0f}x (a)")
     return 0
 
 

@@ -32,15 +32,20 @@ def plot_time_history(result: SimulationResult, y_midspan: float, path: Path,
                              gridspec_kw={"width_ratios": [3, 1]})
     t, x = result.history_time, result.history
     wt, wx = result.window_time, result.window
-    rows = ((0, y_midspan, r"$w(0.5,\tau)$", "tab:blue"), (2, 1.0, r"wake $q(\tau)$",
-                                                              "tab:orange"))
+    omega = result.omega_s
+    rows = ((0, y_midspan, r"$w(0.5,\tau)$", "tab:blue"),
+            (2, 1.0, r"wake $q(\tau)$", "tab:orange"))
     for row, (index, scale, label, color) in enumerate(rows):
         ax = axes[row, 0]
-        ax.plot(t, scale * x[:, index], color=color, lw=0.4)
+        # the decimated samples alias; the harmonic envelope sqrt(u² + (u̇/ω)²) does not
+        envelope = abs(scale) * np.hypot(x[:, index], x[:, index + 1] / omega)
+        ax.fill_between(t, -envelope, envelope, color=color, alpha=0.35, lw=0,
+                        label="envelope")
+        ax.plot(t, envelope, color=color, lw=0.8)
         if index == 0 and len(result.envelope_time):
             ax.plot(result.envelope_time, abs(y_midspan) * result.envelope_y, "k.",
-                    ms=3, label="measured amplitude")
-            ax.legend(loc="lower right", fontsize=8)
+                    ms=4, label="measured amplitude")
+        ax.legend(loc="lower right", fontsize=8)
         ax.set_ylabel(label)
         zoom = axes[row, 1]
         last = max(1, len(wt) // 4)

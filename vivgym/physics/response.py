@@ -3,7 +3,7 @@
 Samples of a coordinate ``u`` together with ``u̇`` and ``ü`` determine a quintic Hermite
 interpolant on each sampling interval (error ``O(h⁶)``), so extrema and zero crossings are
 located far more accurately than the sampling step, which is coarse (the fast integrator takes
-~24 steps per period).
+~20 steps per period).
 """
 
 from __future__ import annotations

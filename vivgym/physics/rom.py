@@ -44,8 +44,9 @@ __all__ = [
 
 HEAD = 11
 """Number of leading entries of the parameter vector before the per-absorber blocks."""
-# Layout: 0 1/M, 1 d, 2 K, 3 κ, 4 f_L b1, 5 ω̄_s, 6 G, 7 C_L0², 8 b12/b1, 9 F̄, 10 wake on (1/0);
-# absorber p at HEAD + 5p: Y_p, 1/α2p, k_p, γ_p, c_p. (Inverse masses: no division in kernels.)
+# Layout: 0 1/M, 1 d, 2 K, 3 κ, 4 f_L b1, 5 ω̄_s, 6 G, 7 C_L0², 8 4 b12/b1, 9 F̄, 10 wake on (1/0);
+# absorber p at HEAD + 5p: Y_p, 1/α2p, k_p, γ_p, c_p. (No division and no literal constant in
+# the kernels, so that they compile to pure float32 arithmetic for float32 arrays.)
 
 
 def state_size(n_absorbers: int) -> int:
@@ -108,7 +109,7 @@ class RomParameters:
     def vector(self) -> NDArray[np.float64]:
         """The flat parameter vector of the kernels."""
         head = [1.0 / self.modal_mass, self.damping, self.stiffness, self.kappa, self.lift_gain,
-                self.omega_s, self.G, self.C_L0 ** 2, self.wake_ratio, self.F,
+                self.omega_s, self.G, self.C_L0 ** 2, 4.0 * self.wake_ratio, self.F,
                 1.0 if self.wake else 0.0]
         blocks = np.stack([self.y_absorbers, 1.0 / self.alpha2, self.k, self.gamma, self.c], axis=1)
         return np.concatenate([np.array(head, dtype=float), blocks.ravel()])
@@ -219,7 +220,7 @@ def cubic_terms(x: NDArray, p: NDArray, out: NDArray, columns: int, n: int) -> N
         out[1, b] = -p[3, b] * y * y * y
         out[2, b] = 0.0
         q = x[2, b]
-        out[3, b] = -4.0 * p[10, b] * p[5, b] * p[6, b] * p[8, b] * q * q * x[3, b]
+        out[3, b] = -(p[10, b] * p[5, b] * p[6, b] * p[8, b]) * q * q * x[3, b]
     for i in range(n):
         base = HEAD + 5 * i
         for b in range(columns):
