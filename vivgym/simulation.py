@@ -141,9 +141,11 @@ def simulate_steady(system: System, sigma: float, *, duration: float | None = No
     measure_steps = int(measure_periods * steps_per_period)
     window_time = max(200.0 * period, 0.5 * min(slow_time_scale(p), 1e4 * period))
     window_steps = max(int(window_time / h), measure_steps + 1)
+    total_steps = None
     if duration is not None:
-        n_windows = max(1, int(np.ceil(duration / (window_steps * h))))
-        window_steps = max(int(duration / h / n_windows), measure_steps + 1)
+        total_steps = max(int(round(duration / h)), measure_steps + 1)
+        n_windows = max(1, total_steps // window_steps)
+        window_steps = max(total_steps // n_windows, measure_steps + 1)
     else:
         n_windows = max_windows
     stride = max(1, (window_steps - measure_steps) // 200)
@@ -163,6 +165,8 @@ def simulate_steady(system: System, sigma: float, *, duration: float | None = No
     for window in range(1, n_windows + 1):
         done = window
         lead = window_steps - measure_steps
+        if total_steps is not None and window == n_windows:  # the last window takes the rest
+            lead = max(total_steps - (n_windows - 1) * window_steps - measure_steps, 0)
         x, rec = integrator.advance(x, lead, stride=stride)
         hist_t.append(t + h * stride * np.arange(1, rec.shape[1] + 1))
         hist_x.append(rec[0])
