@@ -143,7 +143,7 @@ def simulate_steady(system: System, sigma: float, *, duration: float | None = No
     window_steps = max(int(window_time / h), measure_steps + 1)
     total_steps = None
     if duration is not None:
-        total_steps = max(int(round(duration / h)), measure_steps + 1)
+        total_steps = max(round(duration / h), measure_steps + 1)
         n_windows = max(1, total_steps // window_steps)
         window_steps = max(total_steps // n_windows, measure_steps + 1)
     else:
