@@ -64,6 +64,8 @@ class RomParameters:
         ``M = b1 + Σ α1p Y_p²``.
     damping : float
         ``d = 2 μ̄ b1 + 2 f_L ᾱ b1/ω̄_s`` (structural plus stall damping).
+    stall_gain : float
+        ``2 f_L ᾱ b1``, so that the stall part of ``damping`` is ``stall_gain/ω̄_s``.
     stiffness : float
         ``K = ∫Y''² + 2 s² b2``.
     kappa : float
@@ -85,6 +87,7 @@ class RomParameters:
 
     modal_mass: float
     damping: float
+    stall_gain: float
     stiffness: float
     kappa: float
     lift_gain: float
@@ -154,6 +157,7 @@ def rom_parameters(system: System, basis: ModalBasis, omega_s: float) -> RomPara
     return RomParameters(
         modal_mass=basis.b1 + float(np.sum(alpha1 * y_p ** 2)),
         damping=2.0 * cab.mu * basis.b1 + 2.0 * cab.f_L * cab.alpha * basis.b1 / omega_s,
+        stall_gain=2.0 * cab.f_L * cab.alpha * basis.b1,
         stiffness=basis.b3 + 2.0 * cab.s ** 2 * basis.b2,
         kappa=0.5 * cab.lam * basis.b2 ** 2,
         lift_gain=cab.f_L * basis.b1,
