@@ -122,3 +122,24 @@ def test_bench_reports_the_three_rates() -> None:
         assert result[key] > 0
     # even on a loaded machine the compiled integrator beats solve_ivp by a wide margin
     assert result["single_periods_per_s"] > 20 * result["naive_periods_per_s"]
+
+
+def test_frc_json_lists_ordered_branches_with_stability(tmp_path: Path,
+                                                        capsys: pytest.CaptureFixture[str]
+                                                        ) -> None:
+    plot = tmp_path / "frc.png"
+    out = run_json(capsys, "frc", str(ROOT / "configs/paper/fig8.yaml"), "--sigma-min", "-200",
+                   "--sigma-max", "200", "--json", "--plot", str(plot))
+    points = out["points"]
+    assert len(points) >= 400
+    keys = {"sigma", "a", "q", "amplitude_midspan", "frequency", "stable", "branch", "fold"}
+    assert keys <= set(points[0])
+    assert all(-200 - 1e-9 <= p["sigma"] <= 200 + 1e-9 for p in points)
+    trivial = [p for p in points if p["branch"] == 0]
+    assert trivial and all(p["a"] == 0 and not p["stable"] for p in trivial)
+    main_branch = [p for p in points if p["branch"] == 1]
+    # ordered along the branch: consecutive points are close in amplitude
+    steps = np.abs(np.diff([p["a"] for p in main_branch]))
+    assert steps.max() < 0.01 * max(p["a"] for p in main_branch)
+    assert any(p["stable"] for p in main_branch)
+    assert plot.stat().st_size > 10_000

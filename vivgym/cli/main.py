@@ -1,4 +1,4 @@
-"""The ``vivgym`` command line: ``vivgym modes | simulate | bench``."""
+"""The ``vivgym`` command line: ``vivgym modes | simulate | frc | bench``."""
 
 from __future__ import annotations
 
@@ -13,13 +13,14 @@ __all__ = ["build_parser", "main"]
 
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser with one subcommand per module of :mod:`vivgym.cli`."""
-    from vivgym.cli import bench, modes, simulate
+    from vivgym.cli import bench, frc, modes, simulate
 
     parser = argparse.ArgumentParser(
         prog="vivgym",
-        description="Conductor-absorber-wake model: linear modes, ROM simulation, benchmarks.")
+        description="Conductor-absorber-wake model: linear modes, ROM simulation, "
+                    "frequency-response curves, benchmarks.")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
-    for module in (modes, simulate, bench):
+    for module in (modes, simulate, frc, bench):
         module.add_parser(sub)
     return parser
 

@@ -1,0 +1,125 @@
+"""``vivgym frc CONFIG``: the slow flow's frequency-response curve, every branch with stability."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+import numpy as np
+
+from vivgym.config import load_parameter_set
+from vivgym.params import System
+from vivgym.physics.basis import ModalBasis, modal_basis
+from vivgym.physics.rom import rom_parameters
+from vivgym.physics.slowflow import slow_flow_coefficients
+from vivgym.physics.steady import FrequencyResponse, frequency_response
+
+__all__ = ["add_parser", "curve_for", "plot_curves"]
+
+
+def curve_for(system: System, sigma_range: tuple[float, float], points: int = 2000
+              ) -> tuple[FrequencyResponse, ModalBasis]:
+    """The frequency-response curve of ``system`` for ``σ`` in ``sigma_range``."""
+    basis = modal_basis(system)
+    params = rom_parameters(system, basis, basis.omega)
+    co = slow_flow_coefficients(params, basis.omega, q0=system.physical().lift.q0)
+    eps2 = system.scaling.epsilon ** 2
+    curve = frequency_response(co, (eps2 * sigma_range[0], eps2 * sigma_range[1]),
+                               points=points)
+    return curve, basis
+
+
+def _points(curve: FrequencyResponse, basis: ModalBasis, eps2: float) -> list[dict]:
+    return [{"sigma": float(d / eps2), "a": float(a), "q": float(q),
+             "amplitude_midspan": float(abs(basis.y_midspan) * a), "frequency": float(f),
+             "stable": bool(s), "branch": int(b), "fold": bool(k)}
+            for d, a, q, f, s, b, k in zip(curve.detuning, curve.a, curve.q, curve.frequency,
+                                           curve.stable, curve.branch, curve.fold,
+                                           strict=True)]
+
+
+def plot_curves(curves: list[tuple[str, FrequencyResponse, float, float]], path: Path,
+                title: str = "", quantity: str = "amplitude_midspan") -> None:
+    """Plot curves (label, curve, ε², |Y(0.5)|): stable branches solid, unstable dashed."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for index, (label, curve, eps2, y_mid) in enumerate(curves):
+        color = f"C{index}"
+        value = curve.q if quantity == "q" else abs(y_mid) * curve.a
+        sigma = curve.detuning / eps2
+        first = True
+        for branch in np.unique(curve.branch):
+            sel = curve.branch == branch
+            s, v, st = sigma[sel], value[sel], curve.stable[sel]
+            # split each branch into runs of equal stability
+            cuts = np.flatnonzero(np.diff(st.astype(int))) + 1
+            for run in np.split(np.arange(len(s)), cuts):
+                if len(run) < 1:
+                    continue
+                run = np.arange(max(run[0] - 1, 0), run[-1] + 1)  # join the runs
+                ax.plot(s[run], v[run], color=color, lw=1.4,
+                        ls="-" if st[run[-1]] else "--", label=label if first else None)
+                first = False
+        folds = curve.fold
+        ax.plot(sigma[folds], value[folds], "o", mfc="none", color=color, ms=5)
+    ax.set_xlabel(r"detuning $\sigma$")
+    ax.set_ylabel("wake amplitude $q$" if quantity == "q"
+                  else r"cable amplitude $|w(0.5)|$ (unscaled)")
+    ax.set_title(title + "  (solid: stable, dashed: unstable, o: fold)", fontsize=9)
+    if any(label for label, *_ in curves):
+        ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def _run(args: argparse.Namespace) -> int:
+    parameter_set = load_parameter_set(args.config)
+    system = parameter_set.system
+    default = parameter_set.sigma_range or (-300.0, 300.0)
+    lo = default[0] if args.sigma_min is None else args.sigma_min
+    hi = default[1] if args.sigma_max is None else args.sigma_max
+    if not lo < hi:
+        raise ValueError(f"--sigma-min/--sigma-max: need min < max, got {lo} and {hi}")
+    curve, basis = curve_for(system, (lo, hi))
+    eps2 = system.scaling.epsilon ** 2
+    points = _points(curve, basis, eps2)
+    if args.plot:
+        plot_curves([("", curve, eps2, basis.y_midspan)], Path(args.plot),
+                    title=parameter_set.name or Path(args.config).stem)
+    if args.json:
+        print(json.dumps({"config": str(args.config), "omega_y": basis.omega,
+                          "epsilon": system.scaling.epsilon, "points": points}, indent=1))
+        return 0
+    nontrivial = curve.branch > 0
+    print(f"{args.config}: ω_y = {basis.omega:.10g}, σ ∈ [{lo:g}, {hi:g}], "
+          f"{len(points)} steady states on {len(np.unique(curve.branch))} branches "
+          f"(branch 0: trivial), {int(curve.fold.sum())} fold(s)")
+    if nontrivial.any():
+        j = np.flatnonzero(nontrivial)[np.argmax(curve.a[nontrivial])]
+        print(f"  peak |w(0.5)| = {abs(basis.y_midspan) * curve.a[j]:.6g} at σ = "
+              f"{curve.detuning[j] / eps2:.4g} ({'stable' if curve.stable[j] else 'unstable'})")
+    if args.plot:
+        print(f"  plot: {args.plot}")
+    return 0
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    """Register the ``frc`` subcommand."""
+    parser = sub.add_parser("frc", help="frequency-response curve of the slow flow",
+                            description=__doc__)
+    parser.add_argument("config", help="parameter YAML file")
+    parser.add_argument("--sigma-min", type=float, default=None,
+                        help="lowest detuning σ (default: the config's sigma_range, or -300)")
+    parser.add_argument("--sigma-max", type=float, default=None,
+                        help="highest detuning σ (default: the config's sigma_range, or 300)")
+    parser.add_argument("--json", action="store_true", help="print JSON")
+    parser.add_argument("--plot", metavar="FILE", help="save the curve (PNG)")
+    parser.set_defaults(run=_run)
