@@ -14,6 +14,7 @@ from vivgym.physics.basis import ModalBasis, modal_basis
 from vivgym.physics.rom import rom_parameters
 from vivgym.physics.slowflow import slow_flow_coefficients
 from vivgym.physics.steady import FrequencyResponse, frequency_response
+from vivgym.plotting import pyplot, save_figure
 
 __all__ = ["add_parser", "curve_for", "plot_curves"]
 
@@ -42,11 +43,7 @@ def _points(curve: FrequencyResponse, basis: ModalBasis, eps2: float) -> list[di
 def plot_curves(curves: list[tuple[str, FrequencyResponse, float, float]], path: Path,
                 title: str = "", quantity: str = "amplitude_midspan") -> None:
     """Plot curves (label, curve, ε², |Y(0.5)|): stable branches solid, unstable dashed."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(7, 4.5))
     for index, (label, curve, eps2, y_mid) in enumerate(curves):
         color = f"C{index}"
@@ -74,10 +71,7 @@ def plot_curves(curves: list[tuple[str, FrequencyResponse, float, float]], path:
     if any(label for label, *_ in curves):
         ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
-    fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    save_figure(fig, path)
 
 
 def _run(args: argparse.Namespace) -> int:

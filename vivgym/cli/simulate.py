@@ -12,6 +12,7 @@ import numpy as np
 
 from vivgym.config import load_parameter_set
 from vivgym.physics.basis import modal_basis
+from vivgym.plotting import pyplot, save_figure
 from vivgym.simulation import SimulationResult, simulate_steady
 
 __all__ = ["add_parser", "plot_time_history"]
@@ -23,11 +24,7 @@ def plot_time_history(result: SimulationResult, y_midspan: float, path: Path,
 
     Left: the whole run, with the measured amplitude envelope; right: the last periods.
     """
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+    plt = pyplot()
     fig, axes = plt.subplots(2, 2, figsize=(11, 6), sharex="col",
                              gridspec_kw={"width_ratios": [3, 1]})
     t, x = result.history_time, result.history
@@ -57,10 +54,7 @@ def plot_time_history(result: SimulationResult, y_midspan: float, path: Path,
     fig.suptitle(f"{title}  σ = {result.sigma:g}, ω_s = {result.omega_s:.6g}, "
                  f"|w(0.5)| = {result.amplitude_midspan:.4g}, ω = {result.frequency:.6g} "
                  f"({state})", fontsize=10)
-    fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    save_figure(fig, path)
 
 
 def _run(args: argparse.Namespace) -> int:
