@@ -122,3 +122,24 @@ def test_slow_flow_agrees_with_long_rom_runs(gamma: str, sigma: float) -> None:
     assert rom.steady
     assert frc.a[j] == pytest.approx(rom.amplitude_y, rel=0.03)
     assert frc.frequency[j] == pytest.approx(rom.frequency, rel=1e-3)
+
+
+@pytest.mark.parametrize("wake_phase_frame", [True, False])
+def test_compiled_slow_flow_integrator_matches_scipy(wake_phase_frame: bool) -> None:
+    from vivgym.physics.slow_integrator import integrate_slow_flow
+
+    system = with_override(paper("fig8"), "absorbers.gamma", "pi**4/2.5")
+    basis = modal_basis(system)
+    co = slow_flow_coefficients(rom_parameters(system, basis, basis.omega + 5e-3),
+                                basis.omega)
+    # B = 0 initially makes the integrator use the rotating frame; B ≠ 0 the wake's frame
+    z0 = np.array([0.01, 0.0, 0.03, 0.01]) if wake_phase_frame else np.array([0.02, 0.0,
+                                                                              0.0, 0.0])
+    t_end = 3000.0
+    times, states = integrate_slow_flow(z0, co, t_end, rtol=1e-10, atol=1e-13)
+    ref = scipy.integrate.solve_ivp(lambda _t, z: rotating_rhs(z, co), (0, t_end), z0,
+                                    method="DOP853", rtol=1e-11, atol=1e-14)
+    assert times[-1] == pytest.approx(t_end, rel=1e-12)
+    for got, want in ((np.hypot(*states[-1, :2]), np.hypot(*ref.y[:2, -1])),
+                      (np.hypot(*states[-1, 2:]), np.hypot(*ref.y[2:, -1]))):
+        assert got == pytest.approx(want, rel=1e-7)

@@ -28,18 +28,22 @@ from __future__ import annotations
 import dataclasses
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from vivgym.physics.rom import RomParameters
 
 __all__ = [
+    "SLOW_HEAD",
     "SlowFlowCoefficients",
     "polar_jacobian",
     "polar_rhs",
     "rotating_rhs",
     "slow_flow_coefficients",
+    "slow_rhs",
     "structural_mode",
+    "wake_frame_rhs",
 ]
 
 
@@ -138,6 +142,16 @@ class SlowFlowCoefficients:
         """``3 κ_eff/(8 ω_y m)``: the Duffing backbone is ``ω = ω_y + backbone · a²``."""
         return 3.0 * self.kappa_eff / (8.0 * self.omega_y * self.modal_mass)
 
+    @property
+    def vector(self) -> NDArray[np.float64]:
+        """The flat coefficient vector of :func:`slow_rhs` (layout :data:`SLOW_HEAD`)."""
+        return np.array([
+            self.detuning, self.decay,
+            3.0 * self.kappa_eff / (2.0 * self.omega_y * self.modal_mass), self.coupling,
+            0.5 * self.omega_s * self.G, self.C_L0 ** 2, 4.0 * self.wake_ratio,
+            0.5 * self.omega_y * self.F, 1.0 if self.wake else 0.0, 0.5 * self.q0,
+        ])
+
     def wake_gain(self, q: ArrayLike) -> NDArray[np.float64]:
         """``g(q) = (ω̄_s G/2)(C_L0² − r q²)``: net growth rate of the wake amplitude."""
         q = np.asarray(q, dtype=float)
@@ -179,29 +193,64 @@ def slow_flow_coefficients(params: RomParameters, omega_y: float,
     )
 
 
-def rotating_rhs(z: ArrayLike, co: SlowFlowCoefficients) -> NDArray[np.float64]:
-    """Right-hand side of the slow flow in the rotating frame (no singularity at ``a = 0``).
+SLOW_HEAD = 10
+"""Length of the slow-flow coefficient vector: 0 Δ, 1 D = d/2m, 2 3κ_eff/(2ω_y m), 3 c,
+4 ω̄_s G/2, 5 C_L0², 6 4r, 7 ω_y F̄/2, 8 wake on (1/0), 9 q0/2."""
 
-    Parameters
-    ----------
-    z : array_like, shape (..., 4)
-        ``(Re Ã, Im Ã, Re B, Im B)``; ``a = 2|Ã|``, ``q = 2|B|``.
-    co : SlowFlowCoefficients
-        The coefficients.
+
+@numba.njit(cache=True)
+def slow_rhs(z: NDArray, k: NDArray, out: NDArray) -> None:
+    """Rotating-frame slow flow ``z' = f(z)``, ``z = (Re Ã, Im Ã, Re B, Im B)``, into ``out``.
+
+    ``Ã' = (−iΔ − D + i k2 |Ã|²) Ã − i c B`` and ``B' = k4 (C_L0² − 4r |B|²) B + k7 Ã``
+    (``B = q0/2`` fixed with sinusoidal lift). No singularity at ``a = 0``.
     """
-    z = np.asarray(z, dtype=float)
-    A = z[..., 0] + 1j * z[..., 1]
-    B = z[..., 2] + 1j * z[..., 3]
-    if not co.wake:
-        B = np.full_like(A, 0.5 * co.q0)
-    dA = ((-1j * co.detuning - co.decay
-           + 1j * (3.0 * co.kappa_eff / (2.0 * co.omega_y * co.modal_mass)) * np.abs(A) ** 2) * A
-          - 1j * co.coupling * B)
-    if co.wake:
-        dB = co.wake_gain(2.0 * np.abs(B)) * B + 0.5 * co.omega_y * co.F * A
+    ar, ai = z[0], z[1]
+    if k[8] > 0.0:
+        br, bi = z[2], z[3]
     else:
-        dB = np.zeros_like(B)
-    return np.stack([dA.real, dA.imag, dB.real, dB.imag], axis=-1)
+        br, bi = k[9], 0.0
+    a2 = ar * ar + ai * ai
+    rot = -k[0] + k[2] * a2  # imaginary part of the factor multiplying Ã
+    out[0] = -k[1] * ar - rot * ai + k[3] * bi
+    out[1] = -k[1] * ai + rot * ar - k[3] * br
+    if k[8] > 0.0:
+        gain = k[4] * (k[5] - k[6] * (br * br + bi * bi))
+        out[2] = gain * br + k[7] * ar
+        out[3] = gain * bi + k[7] * ai
+    else:
+        out[2] = 0.0
+        out[3] = 0.0
+
+
+@numba.njit(cache=True)
+def wake_frame_rhs(z: NDArray, k: NDArray, out: NDArray) -> None:
+    """The slow flow in the frame of the wake's phase: ``z = (Re u, Im u, b)`` with
+    ``b = |B| > 0`` and ``u = Ã e^{−i arg B}``.
+
+    The common phase is factored out, so steady states are fixed points (adaptive steps grow
+    without bound near them) and ``a = 0`` is regular; ``b = 0`` is not (use
+    :func:`slow_rhs` there). With ``φ' = k7 Im u / b``:
+    ``u' = (−iΔ − D + i k2 |u|² − iφ') u − i c b``, ``b' = k4 (C_L0² − 4r b²) b + k7 Re u``.
+    Wake model only.
+    """
+    ur, ui, b = z[0], z[1], z[2]
+    phase_rate = k[7] * ui / b
+    rot = -k[0] + k[2] * (ur * ur + ui * ui) - phase_rate
+    out[0] = -k[1] * ur - rot * ui
+    out[1] = -k[1] * ui + rot * ur - k[3] * b
+    out[2] = k[4] * (k[5] - k[6] * b * b) * b + k[7] * ur
+
+
+def rotating_rhs(z: ArrayLike, co: SlowFlowCoefficients) -> NDArray[np.float64]:
+    """:func:`slow_rhs` for states of shape ``(..., 4)`` (``a = 2|Ã|``, ``q = 2|B|``)."""
+    z = np.asarray(z, dtype=float)
+    flat = np.ascontiguousarray(z.reshape(-1, 4))
+    out = np.empty_like(flat)
+    k = co.vector
+    for i in range(len(flat)):
+        slow_rhs(flat[i], k, out[i])
+    return out.reshape(z.shape)
 
 
 def polar_rhs(state: ArrayLike, co: SlowFlowCoefficients) -> NDArray[np.float64]:
