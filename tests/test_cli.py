@@ -143,3 +143,15 @@ def test_frc_json_lists_ordered_branches_with_stability(tmp_path: Path,
     assert steps.max() < 0.01 * max(p["a"] for p in main_branch)
     assert any(p["stable"] for p in main_branch)
     assert plot.stat().st_size > 10_000
+
+
+def test_compare_reports_rom_and_slow_flow(tmp_path: Path,
+                                           capsys: pytest.CaptureFixture[str]) -> None:
+    plot = tmp_path / "compare.png"
+    out = run_json(capsys, "compare", str(ROOT / "configs/paper/fig8.yaml"), "--sigma", "0",
+                   "--json", "--plot", str(plot))
+    assert out["rom"]["steady"] is True
+    diff = out["relative_difference"]
+    assert abs(diff["amplitude_y"]) < 0.03 and abs(diff["amplitude_q"]) < 0.01
+    assert abs(diff["frequency"]) < 1e-3
+    assert plot.stat().st_size > 10_000
