@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 
 import numpy as np
@@ -15,7 +16,7 @@ from vivgym.physics.integrators import integrate_reference
 from vivgym.physics.response import zero_crossing_frequency
 from vivgym.physics.rom import rhs, rom_parameters
 from vivgym.physics.slowflow import rotating_rhs, slow_flow_coefficients
-from vivgym.physics.steady import frequency_response
+from vivgym.physics.steady import frequency_response, states_at
 from vivgym.simulation import simulate_steady
 
 PAPER = Path(__file__).resolve().parent.parent / "configs" / "paper"
@@ -107,21 +108,46 @@ def test_duffing_backbone_matches_free_rom_oscillation(gamma: str) -> None:
     assert shift == pytest.approx(co.backbone * amplitude ** 2, rel=0.03)
 
 
-@pytest.mark.parametrize(("gamma", "sigma"), [("0", 0.0), ("pi**4/2.5", -100.0)])
-def test_slow_flow_agrees_with_long_rom_runs(gamma: str, sigma: float) -> None:
-    system = with_override(paper("fig8"), "absorbers.gamma", gamma)
+def _slow_vs_rom(system: System, sigma: float) -> tuple[float, float]:
+    """(Δa, Δω): relative differences of the stable slow-flow state the ROM settles on."""
     basis = modal_basis(system)
     eps2 = system.scaling.epsilon ** 2
     co = slow_flow_coefficients(rom_parameters(system, basis, basis.omega), basis.omega)
-    frc = frequency_response(co, (eps2 * (sigma - 2), eps2 * (sigma + 2)), points=20000,
-                             include_trivial=False)
-    stable = frc.stable
-    assert stable.any()
-    j = np.flatnonzero(stable)[np.argmin(np.abs(frc.detuning[stable] - eps2 * sigma))]
+    curve = frequency_response(co, (eps2 * (sigma - 5), eps2 * (sigma + 5)), points=4000,
+                               include_trivial=False)
     rom = simulate_steady(system, sigma, basis=basis)
     assert rom.steady
-    assert frc.a[j] == pytest.approx(rom.amplitude_y, rel=0.03)
-    assert frc.frequency[j] == pytest.approx(rom.frequency, rel=1e-3)
+    stable = [s for s in states_at(curve, eps2 * sigma) if s["stable"]]
+    best = min(stable, key=lambda s: abs(s["a"] - rom.amplitude_y))
+    return best["a"] / rom.amplitude_y - 1.0, best["frequency"] / rom.frequency - 1.0
+
+
+@pytest.mark.parametrize(("gamma", "sigma"), [("0", 0.0), ("pi**4/2.5", -100.0)])
+def test_slow_flow_agrees_with_long_rom_runs(gamma: str, sigma: float) -> None:
+    da, dw = _slow_vs_rom(with_override(paper("fig8"), "absorbers.gamma", gamma), sigma)
+    assert abs(da) < 0.03
+    assert abs(dw) < 1e-3
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("gamma", ["0", "pi**4/5", "pi**4/2.5", "2*pi**4/2.5"])
+@pytest.mark.parametrize("sigma", [-200.0, -100.0, -50.0, 0.0, 50.0, 100.0, 200.0])
+def test_slow_flow_agrees_with_rom_over_the_fig8_sweep(gamma: str, sigma: float) -> None:
+    da, dw = _slow_vs_rom(with_override(paper("fig8"), "absorbers.gamma", gamma), sigma)
+    assert abs(da) < 0.03
+    assert abs(dw) < 1e-3
+
+
+def test_slow_flow_error_shrinks_with_the_small_terms() -> None:
+    """Starred values fixed: halving ε cuts the amplitude error by about 4 (measured 2.56 %
+    at ε = 0.01, 0.63 % at ε = 0.005)."""
+    base = paper("fig8")
+    errors = []
+    for eps in (0.01, 0.005):
+        system = dataclasses.replace(base, scaling=dataclasses.replace(base.scaling,
+                                                                       epsilon=eps))
+        errors.append(abs(_slow_vs_rom(system, 0.0)[0]))
+    assert errors[1] < errors[0] / 3
 
 
 @pytest.mark.parametrize("wake_phase_frame", [True, False])

@@ -30,7 +30,7 @@ from numpy.typing import NDArray
 
 from vivgym.physics.slowflow import SlowFlowCoefficients, polar_jacobian
 
-__all__ = ["FrequencyResponse", "frequency_response", "trivial_stability"]
+__all__ = ["FrequencyResponse", "frequency_response", "states_at", "trivial_stability"]
 
 
 @dataclass(frozen=True)
@@ -191,3 +191,33 @@ def frequency_response(co: SlowFlowCoefficients, detuning_range: tuple[float, fl
             out[key].append(value)
     return FrequencyResponse(**{k: np.concatenate(v) if v else np.empty(0)
                                 for k, v in out.items()})
+
+
+def states_at(curve: FrequencyResponse, detuning: float) -> list[dict[str, float | bool]]:
+    """Every steady state of ``curve`` at exactly ``detuning``, by linear interpolation
+    between the neighbouring samples of each branch (trivial branch excluded).
+
+    Returns
+    -------
+    list of dict
+        ``{"a", "q", "frequency", "stable", "branch"}`` for each crossing, sorted by ``a``;
+        ``stable`` is that of the nearer sample.
+    """
+    found = []
+    for branch in np.unique(curve.branch[curve.branch > 0]):
+        idx = np.flatnonzero(curve.branch == branch)
+        d = curve.detuning[idx] - detuning
+        cross = np.flatnonzero(d[:-1] * d[1:] <= 0.0)
+        for c in cross:
+            i, j = idx[c], idx[c + 1]
+            span = curve.detuning[j] - curve.detuning[i]
+            w = 0.0 if span == 0.0 else (detuning - curve.detuning[i]) / span
+            near = i if w < 0.5 else j
+            found.append({
+                "a": float((1 - w) * curve.a[i] + w * curve.a[j]),
+                "q": float((1 - w) * curve.q[i] + w * curve.q[j]),
+                "frequency": float((1 - w) * curve.frequency[i] + w * curve.frequency[j]),
+                "stable": bool(curve.stable[near]),
+                "branch": int(branch),
+            })
+    return sorted(found, key=lambda state: state["a"])
