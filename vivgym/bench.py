@@ -88,3 +88,48 @@ def bench_rom(*, naive_periods: float = 100.0, single_periods: float = 20000.0,
         "batch_speedup": batch_rate / naive_rate,
         "batch_float64_speedup": batch64_rate / naive_rate,
     }
+
+
+def bench_slowflow(*, span: float = 20000.0, frc_points: int = 2000, repeats: int = 3,
+                   config: Path = BENCH_CONFIG) -> dict[str, float | int | str]:
+    """The slow flow against the fast ROM integrator over the same span of time, and the time
+    to trace a frequency-response curve with stability.
+
+    Both integrations start from the same small state (``initial_state``) at σ = 0 of the
+    benchmark set; the slow flow runs with ``rtol = 1e-8``. The curve spans σ ∈ [−300, 300].
+    """
+    from vivgym.comparison import rom_to_slow_state
+    from vivgym.physics.slow_integrator import integrate_slow_flow
+    from vivgym.physics.slowflow import slow_flow_coefficients
+    from vivgym.physics.steady import frequency_response
+
+    parameter_set = load_parameter_set(config)
+    system = with_override(parameter_set.system, "absorbers.gamma", "pi**4/2.5")
+    basis = modal_basis(system)
+    params = rom_parameters(system, basis, basis.omega)
+    co = slow_flow_coefficients(params, basis.omega)
+    x0 = initial_state(system, basis)
+    rom = LawsonBatch(params.vector)
+    steps = int(span / rom.h[0])
+    rom.advance(x0[None, :], 10)
+    z0 = rom_to_slow_state(x0, co)
+    integrate_slow_flow(z0, co, 10.0)
+    eps2 = system.scaling.epsilon ** 2
+    frequency_response(co, (-300 * eps2, 300 * eps2), points=50)
+
+    t_rom = _best_of(lambda: rom.advance(x0[None, :], steps), repeats)
+    t_slow = _best_of(lambda: integrate_slow_flow(z0, co, span, rtol=1e-8), repeats)
+    curve = frequency_response(co, (-300 * eps2, 300 * eps2), points=frc_points)
+    t_frc = _best_of(lambda: frequency_response(co, (-300 * eps2, 300 * eps2),
+                                                points=frc_points), repeats)
+    _, states = integrate_slow_flow(z0, co, span, rtol=1e-8)
+    return {
+        "config": str(config),
+        "span": span,
+        "rom_seconds": t_rom,
+        "slow_flow_seconds": t_slow,
+        "slow_flow_speedup": t_rom / t_slow,
+        "slow_flow_steps": int(len(states) - 1),
+        "frc_points": len(curve.a),
+        "frc_seconds": t_frc,
+    }

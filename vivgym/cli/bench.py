@@ -1,18 +1,18 @@
-"""``vivgym bench rom``: integrator throughput, measured in one run."""
+"""``vivgym bench rom|slowflow``: integrator throughput, measured in one run."""
 
 from __future__ import annotations
 
 import argparse
 import json
 
-from vivgym.bench import bench_rom
+from vivgym.bench import bench_rom, bench_slowflow
 
 __all__ = ["add_parser"]
 
 
 def _run(args: argparse.Namespace) -> int:
-    if args.target != "rom":  # argparse choices guarantee this; kept for clarity
-        raise ValueError(f"bench: unknown target {args.target!r}")
+    if args.target == "slowflow":
+        return _run_slowflow(args)
     result = bench_rom(repeats=args.repeats)
     if args.json:
         print(json.dumps(result, indent=2))
@@ -30,10 +30,25 @@ def _run(args: argparse.Namespace) -> int:
     return 0
 
 
+def _run_slowflow(args: argparse.Namespace) -> int:
+    result = bench_slowflow(repeats=args.repeats)
+    if args.json:
+        print(json.dumps(result, indent=2))
+        return 0
+    print(f"Slow flow against the fast ROM integrator, τ = {result['span']:g} "
+          f"(best of {args.repeats}):")
+    print(f"  ROM (Lawson, one trajectory)  {result['rom_seconds'] * 1e3:10.2f} ms")
+    print(f"  slow flow (Dormand–Prince)    {result['slow_flow_seconds'] * 1e3:10.3f} ms   "
+          f"{result['slow_flow_speedup']:8.0f}x faster, {result['slow_flow_steps']} steps")
+    print(f"  frequency-response curve: {result['frc_points']} points with stability in "
+          f"{result['frc_seconds']:.3f} s")
+    return 0
+
+
 def add_parser(sub: argparse._SubParsersAction) -> None:
     """Register the ``bench`` subcommand."""
     parser = sub.add_parser("bench", help="benchmarks", description=__doc__)
-    parser.add_argument("target", choices=["rom"], help="what to benchmark")
+    parser.add_argument("target", choices=["rom", "slowflow"], help="what to benchmark")
     parser.add_argument("--repeats", type=int, default=3, help="timed repeats (best kept)")
     parser.add_argument("--json", action="store_true", help="print JSON")
     parser.set_defaults(run=_run)
