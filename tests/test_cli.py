@@ -155,3 +155,18 @@ def test_compare_reports_rom_and_slow_flow(tmp_path: Path,
     assert abs(diff["amplitude_y"]) < 0.03 and abs(diff["amplitude_q"]) < 0.01
     assert abs(diff["frequency"]) < 1e-3
     assert plot.stat().st_size > 10_000
+
+
+@pytest.mark.parametrize("name", ["fig3", "fig8"])
+def test_figure_draws_a_paper_figure(name: str, tmp_path: Path,
+                                     capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["figure", name, "--out", str(tmp_path)]) == 0
+    assert (tmp_path / f"{name}.png").stat().st_size > 20_000
+    assert main(["figure", "fig99", "--out", str(tmp_path)]) == 2
+    assert "unknown figure 'fig99'" in capsys.readouterr().err
+
+
+@pytest.mark.slow
+def test_every_paper_figure_is_drawn(tmp_path: Path) -> None:
+    assert main(["figure", "all", "--out", str(tmp_path)]) == 0
+    assert len(list(tmp_path.glob("fig*.png"))) == len(PAPER_CONFIGS)

@@ -1,4 +1,4 @@
-"""The ``vivgym`` command line: ``vivgym modes | simulate | frc | compare | bench``."""
+"""The ``vivgym`` command line: ``vivgym modes | simulate | frc | compare | figure | bench``."""
 
 from __future__ import annotations
 
@@ -13,14 +13,14 @@ __all__ = ["build_parser", "main"]
 
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser with one subcommand per module of :mod:`vivgym.cli`."""
-    from vivgym.cli import bench, compare, frc, modes, simulate
+    from vivgym.cli import bench, compare, figure, frc, modes, simulate
 
     parser = argparse.ArgumentParser(
         prog="vivgym",
         description="Conductor-absorber-wake model: linear modes, ROM simulation, "
                     "frequency-response curves, benchmarks.")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
-    for module in (modes, simulate, frc, compare, bench):
+    for module in (modes, simulate, frc, compare, figure, bench):
         module.add_parser(sub)
     return parser
 
