@@ -238,3 +238,20 @@ def test_fast_integrator_accuracy_over_the_fig8_sweep(gamma: str, sigma: float,
                                                       precision: str) -> None:
     system = with_override(paper("fig8"), "absorbers.gamma", gamma)
     assert abs(_fast_vs_reference(system, sigma, precision)) < 1e-3
+
+
+def test_absorbers_retune_between_calls_without_a_new_basis() -> None:
+    system = with_override(paper("fig8"), "absorbers.gamma", "pi**4/2.5")
+    basis = modal_basis(system)
+    params = rom_parameters(system, basis, basis.omega)
+    integrator = LawsonBatch(params.vector)
+    x, _ = integrator.advance(initial_state(system, basis)[None, :], 500)
+    retuned = params.with_absorber_settings(k=params.k * 1.1, c=params.c * 3.0)
+    integrator.set_params(retuned.vector)
+    x_continued, _ = integrator.advance(x, 500)
+    fresh = LawsonBatch(retuned.vector)
+    x_fresh, _ = fresh.advance(x, 500)
+    np.testing.assert_array_equal(x_continued, x_fresh)
+    assert not np.allclose(x_continued, LawsonBatch(params.vector).advance(x, 500)[0])
+    with pytest.raises(ValueError, match="params: every parameter must be finite"):
+        integrator.set_params(np.full_like(retuned.vector, np.nan))
