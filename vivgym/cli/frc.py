@@ -98,8 +98,12 @@ def _run(args: argparse.Namespace) -> int:
           f"(branch 0: trivial), {int(curve.fold.sum())} fold(s)")
     if nontrivial.any():
         j = np.flatnonzero(nontrivial)[np.argmax(curve.a[nontrivial])]
-        print(f"  peak |w(0.5)| = {abs(basis.y_midspan) * curve.a[j]:.6g} at σ = "
-              f"{curve.detuning[j] / eps2:.4g} ({'stable' if curve.stable[j] else 'unstable'})")
+        sigma_peak = curve.detuning[j] / eps2
+        at_edge = min(sigma_peak - lo, hi - sigma_peak) < 0.01 * (hi - lo)
+        print(f"  largest |w(0.5)| = {abs(basis.y_midspan) * curve.a[j]:.6g} at σ = "
+              f"{sigma_peak:.4g} ({'stable' if curve.stable[j] else 'unstable'})"
+              + ("  -- at the edge of the range: the curve still rises; widen "
+                 "--sigma-min/--sigma-max to find the peak" if at_edge else ""))
     if args.plot:
         print(f"  plot: {args.plot}")
     return 0
