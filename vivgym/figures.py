@@ -51,7 +51,6 @@ def _frc_figure(parameter_set: ParameterSet, path: Path) -> None:
             value = curve.q if quantity == "q" else abs(basis.y_midspan) * curve.a
             sigma = curve.detuning / eps2
             color = f"C{index}"
-            first = True
             for branch in np.unique(curve.branch):
                 sel = np.flatnonzero(curve.branch == branch)
                 stable = curve.stable[sel]
@@ -59,9 +58,9 @@ def _frc_figure(parameter_set: ParameterSet, path: Path) -> None:
                 for run in np.split(np.arange(len(sel)), cuts):
                     run = np.arange(max(run[0] - 1, 0), run[-1] + 1)
                     ax.plot(sigma[sel][run], value[sel][run], color=color, lw=1.3,
-                            ls="-" if stable[run[-1]] else "--",
-                            label=(label or None) if first else None)
-                    first = False
+                            ls="-" if stable[run[-1]] else "--")
+            if label:  # legend entry drawn solid whatever the first segment's stability
+                ax.plot([], [], color=color, lw=1.3, label=label)
             ax.plot(sigma[curve.fold], value[curve.fold], "o", mfc="none", color=color, ms=4)
         ax.set_xlabel(r"detuning $\sigma$")
         ax.set_ylabel("wake amplitude $q$" if quantity == "q"

@@ -49,19 +49,16 @@ def plot_curves(curves: list[tuple[str, FrequencyResponse, float, float]], path:
         color = f"C{index}"
         value = curve.q if quantity == "q" else abs(y_mid) * curve.a
         sigma = curve.detuning / eps2
-        first = True
         for branch in np.unique(curve.branch):
             sel = curve.branch == branch
             s, v, st = sigma[sel], value[sel], curve.stable[sel]
             # split each branch into runs of equal stability
             cuts = np.flatnonzero(np.diff(st.astype(int))) + 1
             for run in np.split(np.arange(len(s)), cuts):
-                if len(run) < 1:
-                    continue
                 run = np.arange(max(run[0] - 1, 0), run[-1] + 1)  # join the runs
-                ax.plot(s[run], v[run], color=color, lw=1.4,
-                        ls="-" if st[run[-1]] else "--", label=label if first else None)
-                first = False
+                ax.plot(s[run], v[run], color=color, lw=1.4, ls="-" if st[run[-1]] else "--")
+        if label:  # legend entry drawn solid whatever the first segment's stability
+            ax.plot([], [], color=color, lw=1.4, label=label)
         folds = curve.fold
         ax.plot(sigma[folds], value[folds], "o", mfc="none", color=color, ms=5)
     ax.set_xlabel(r"detuning $\sigma$")
