@@ -150,8 +150,10 @@ def test_slow_flow_error_shrinks_with_the_small_terms() -> None:
     assert errors[1] < errors[0] / 3
 
 
-@pytest.mark.parametrize("wake_phase_frame", [True, False])
-def test_compiled_slow_flow_integrator_matches_scipy(wake_phase_frame: bool) -> None:
+@pytest.mark.parametrize(("wake_phase_frame", "method"), [(True, "rosenbrock"), (True, "dopri"),
+                                                         (False, "dopri")])
+def test_compiled_slow_flow_integrator_matches_scipy(wake_phase_frame: bool,
+                                                     method: str) -> None:
     from vivgym.physics.slow_integrator import integrate_slow_flow
 
     system = with_override(paper("fig8"), "absorbers.gamma", "pi**4/2.5")
@@ -162,10 +164,13 @@ def test_compiled_slow_flow_integrator_matches_scipy(wake_phase_frame: bool) -> 
     z0 = np.array([0.01, 0.0, 0.03, 0.01]) if wake_phase_frame else np.array([0.02, 0.0,
                                                                               0.0, 0.0])
     t_end = 3000.0
-    times, states = integrate_slow_flow(z0, co, t_end, rtol=1e-10, atol=1e-13)
+    times, states = integrate_slow_flow(z0, co, t_end, rtol=1e-10, atol=1e-13,
+                                        method=method)
     ref = scipy.integrate.solve_ivp(lambda _t, z: rotating_rhs(z, co), (0, t_end), z0,
                                     method="DOP853", rtol=1e-11, atol=1e-14)
     assert times[-1] == pytest.approx(t_end, rel=1e-12)
     for got, want in ((np.hypot(*states[-1, :2]), np.hypot(*ref.y[:2, -1])),
                       (np.hypot(*states[-1, 2:]), np.hypot(*ref.y[2:, -1]))):
         assert got == pytest.approx(want, rel=1e-7)
+    if method == "rosenbrock":  # A-stable: steps grow far beyond the explicit limit (~9)
+        assert np.max(np.diff(times)) > 50.0

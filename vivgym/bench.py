@@ -91,12 +91,16 @@ def bench_rom(*, naive_periods: float = 100.0, single_periods: float = 20000.0,
 
 
 def bench_slowflow(*, span: float = 20000.0, frc_points: int = 2000, repeats: int = 3,
-                   config: Path = BENCH_CONFIG) -> dict[str, float | int | str]:
+                   rtol: float = 1e-6, config: Path = BENCH_CONFIG
+                   ) -> dict[str, float | int | str]:
     """The slow flow against the fast ROM integrator over the same span of time, and the time
     to trace a frequency-response curve with stability.
 
     Both integrations start from the same small state (``initial_state``) at σ = 0 of the
-    benchmark set; the slow flow runs with ``rtol = 1e-8``. The curve spans σ ∈ [−300, 300].
+    benchmark set; the slow flow runs with the default (Rosenbrock) method at ``rtol``. Its
+    accuracy is reported against a Dormand–Prince run at ``rtol = 1e-11``: the largest relative
+    error of the cable amplitude ``a(τ)`` over the span (at the benchmark run's steps) and at
+    its end. The curve spans σ ∈ [−300, 300].
     """
     from vivgym.comparison import rom_to_slow_state
     from vivgym.physics.slow_integrator import integrate_slow_flow
@@ -118,11 +122,16 @@ def bench_slowflow(*, span: float = 20000.0, frc_points: int = 2000, repeats: in
     frequency_response(co, (-300 * eps2, 300 * eps2), points=50)
 
     t_rom = _best_of(lambda: rom.advance(x0[None, :], steps), repeats)
-    t_slow = _best_of(lambda: integrate_slow_flow(z0, co, span, rtol=1e-8), repeats)
+    # a call lasts ~0.1 ms: take the best of many so that one scheduler hiccup cannot decide
+    t_slow = _best_of(lambda: integrate_slow_flow(z0, co, span, rtol=rtol), 50 * repeats)
     curve = frequency_response(co, (-300 * eps2, 300 * eps2), points=frc_points)
     t_frc = _best_of(lambda: frequency_response(co, (-300 * eps2, 300 * eps2),
                                                 points=frc_points), repeats)
-    _, states = integrate_slow_flow(z0, co, span, rtol=1e-8)
+    times, states = integrate_slow_flow(z0, co, span, rtol=rtol)
+    ref_t, ref_z = integrate_slow_flow(z0, co, span, rtol=1e-11, atol=1e-15, method="dopri")
+    a = np.hypot(states[:, 0], states[:, 1])
+    a_ref = np.interp(times, ref_t, np.hypot(ref_z[:, 0], ref_z[:, 1]))
+    peak = float(np.max(a_ref))
     return {
         "config": str(config),
         "span": span,
@@ -130,6 +139,9 @@ def bench_slowflow(*, span: float = 20000.0, frc_points: int = 2000, repeats: in
         "slow_flow_seconds": t_slow,
         "slow_flow_speedup": t_rom / t_slow,
         "slow_flow_steps": int(len(states) - 1),
+        "slow_flow_rtol": rtol,
+        "slow_flow_max_error": float(np.max(np.abs(a - a_ref)) / peak),
+        "slow_flow_final_error": float(abs(a[-1] / a_ref[-1] - 1.0)),
         "frc_points": len(curve.a),
         "frc_seconds": t_frc,
     }

@@ -85,7 +85,7 @@ def compare(system: System, sigma: float, *, duration: float | None = None) -> C
     x0 = initial_state(system, basis)
     rom = simulate_steady(system, sigma, duration=duration, basis=basis, params=params, x0=x0)
     times, states = integrate_slow_flow(rom_to_slow_state(x0, co), co, rom.duration,
-                                        rtol=1e-9, atol=1e-13)
+                                        rtol=1e-9, atol=1e-13, max_records=200_000)
     a = 2.0 * np.hypot(states[:, 0], states[:, 1])
     q = 2.0 * np.hypot(states[:, 2], states[:, 3])
     return Comparison(rom=rom, slow_time=times, slow_a=a, slow_q=q,

@@ -38,8 +38,11 @@ def _run_slowflow(args: argparse.Namespace) -> int:
     print(f"Slow flow against the fast ROM integrator, τ = {result['span']:g} "
           f"(best of {args.repeats}):")
     print(f"  ROM (Lawson, one trajectory)  {result['rom_seconds'] * 1e3:10.2f} ms")
-    print(f"  slow flow (Dormand–Prince)    {result['slow_flow_seconds'] * 1e3:10.3f} ms   "
-          f"{result['slow_flow_speedup']:8.0f}x faster, {result['slow_flow_steps']} steps")
+    print(f"  slow flow (Rosenbrock)        {result['slow_flow_seconds'] * 1e3:10.3f} ms   "
+          f"{result['slow_flow_speedup']:8.0f}x faster, {result['slow_flow_steps']} steps, "
+          f"rtol {result['slow_flow_rtol']:g}")
+    print(f"    error of a(τ) against a tight reference: {result['slow_flow_max_error']:.1e} "
+          f"(largest, relative to its peak), {result['slow_flow_final_error']:.1e} (final)")
     print(f"  frequency-response curve: {result['frc_points']} points with stability in "
           f"{result['frc_seconds']:.3f} s")
     return 0
