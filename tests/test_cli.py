@@ -175,7 +175,7 @@ def test_every_paper_figure_is_drawn(tmp_path: Path) -> None:
 def test_bench_slowflow_reports_speed_and_accuracy() -> None:
     from vivgym.bench import bench_slowflow
 
-    result = bench_slowflow(span=2000.0, frc_points=400, repeats=1)
+    result = bench_slowflow(span=2000.0, frc_points=2000, repeats=1)
     assert result["slow_flow_speedup"] > 10  # even on a loaded machine
     assert result["slow_flow_max_error"] < 1e-4
     assert result["frc_points"] >= 400 and result["frc_seconds"] < 5.0
