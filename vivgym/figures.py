@@ -13,9 +13,11 @@ from pathlib import Path
 
 import numpy as np
 
+from vivgym.cli.compare import plot_comparison
 from vivgym.cli.frc import curve_for
 from vivgym.comparison import compare
 from vivgym.config import ParameterSet, load_parameter_set, with_override
+from vivgym.physics.response import harmonic_envelope
 from vivgym.plotting import pyplot, save_figure
 from vivgym.simulation import simulate_steady
 
@@ -80,24 +82,8 @@ def _time_figure(parameter_set: ParameterSet, path: Path) -> None:
     sigmas = parameter_set.sigma or (0.0,)
     if len(variants) == 1 and not parameter_set.panels:
         system = variants[0][1]
-        result = compare(system, sigmas[0])
-        rom = result.rom
-        x = rom.history
-        fig, axes = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
-        env_y = abs(result.y_midspan) * np.hypot(x[:, 0], x[:, 1] / rom.omega_s)
-        env_q = np.hypot(x[:, 2], x[:, 3] / rom.omega_s)
-        for ax, env, slow, label in ((axes[0], env_y, abs(result.y_midspan) * result.slow_a,
-                                      r"$|w(0.5)|$"),
-                                     (axes[1], env_q, result.slow_q, "wake $q$")):
-            ax.plot(rom.history_time, env, color="0.6", lw=2.5, label="ROM (envelope)")
-            ax.plot(result.slow_time, slow, "C3--", lw=1.2, label="slow flow (MMS)")
-            ax.set_ylabel(label)
-            ax.grid(alpha=0.3)
-            ax.legend(fontsize=8, loc="lower right")
-        axes[1].set_xlabel(r"$\tau$")
-        fig.suptitle(f"{parameter_set.title}  (σ = {sigmas[0]:g}, ε = "
-                     f"{system.scaling.epsilon:g})", fontsize=9)
-        save_figure(fig, path)
+        title = f"{parameter_set.title}  (ε = {system.scaling.epsilon:g})"
+        plot_comparison(compare(system, sigmas[0]), path, title=title)
         return
     panels = parameter_set.panels
     columns = [(p.label, p.sigma[0] if p.sigma else sigmas[0], p) for p in panels] or \
@@ -119,7 +105,8 @@ def _time_figure(parameter_set: ParameterSet, path: Path) -> None:
             y_mid = result.amplitude_midspan / result.amplitude_y if result.amplitude_y else 1.0
             ax.plot(result.history_time, y_mid * x[:, 0], color=f"C{index}", lw=0.3,
                     alpha=0.6)
-            ax.plot(result.history_time, y_mid * np.hypot(x[:, 0], x[:, 1] / result.omega_s),
+            ax.plot(result.history_time,
+                    y_mid * harmonic_envelope(x[:, 0], x[:, 1], result.omega_s),
                     color=f"C{index}", lw=1.2, label=label or None)
         ax.set_title(title, fontsize=9)
         ax.set_xlabel(r"$\tau$")

@@ -6,10 +6,9 @@ import argparse
 import json
 from pathlib import Path
 
-import numpy as np
-
 from vivgym.comparison import Comparison, compare
 from vivgym.config import load_parameter_set
+from vivgym.physics.response import harmonic_envelope
 from vivgym.plotting import pyplot, save_figure
 
 __all__ = ["add_parser", "plot_comparison"]
@@ -22,8 +21,8 @@ def plot_comparison(result: Comparison, path: Path, title: str = "") -> None:
     fig, axes = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
     omega = rom.omega_s
     x = rom.history
-    envelope_y = abs(result.y_midspan) * np.hypot(x[:, 0], x[:, 1] / omega)
-    envelope_q = np.hypot(x[:, 2], x[:, 3] / omega)
+    envelope_y = abs(result.y_midspan) * harmonic_envelope(x[:, 0], x[:, 1], omega)
+    envelope_q = harmonic_envelope(x[:, 2], x[:, 3], omega)
     for ax, rom_env, slow, label in (
             (axes[0], envelope_y, abs(result.y_midspan) * result.slow_a, r"$|w(0.5)|$"),
             (axes[1], envelope_q, result.slow_q, "wake $q$")):

@@ -12,6 +12,7 @@ import numpy as np
 
 from vivgym.config import load_parameter_set
 from vivgym.physics.basis import modal_basis
+from vivgym.physics.response import harmonic_envelope
 from vivgym.plotting import pyplot, save_figure
 from vivgym.simulation import SimulationResult, simulate_steady
 
@@ -35,7 +36,7 @@ def plot_time_history(result: SimulationResult, y_midspan: float, path: Path,
     for row, (index, scale, label, color) in enumerate(rows):
         ax = axes[row, 0]
         # the decimated samples alias; the harmonic envelope sqrt(u² + (u̇/ω)²) does not
-        envelope = abs(scale) * np.hypot(x[:, index], x[:, index + 1] / omega)
+        envelope = abs(scale) * harmonic_envelope(x[:, index], x[:, index + 1], omega)
         ax.fill_between(t, -envelope, envelope, color=color, alpha=0.35, lw=0,
                         label="envelope")
         ax.plot(t, envelope, color=color, lw=0.8)

@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-__all__ = ["extrema", "oscillation_amplitude", "zero_crossing_frequency"]
+__all__ = ["extrema", "harmonic_envelope", "oscillation_amplitude", "zero_crossing_frequency"]
 
 _GRID = np.linspace(0.0, 1.0, 129)
 
@@ -127,3 +127,9 @@ def zero_crossing_frequency(t: ArrayLike, u: ArrayLike, du: ArrayLike, ddu: Arra
     return float(2.0 * np.pi * (len(times) - 1) / (times[-1] - times[0]))
 
 
+
+
+def harmonic_envelope(u: ArrayLike, du: ArrayLike, omega: float) -> NDArray[np.float64]:
+    """``sqrt(u² + (u̇/ω)²)``: the amplitude of a near-harmonic oscillation at ``ω`` from any
+    single sample (smooth where decimated samples of ``u`` alias)."""
+    return np.hypot(np.asarray(u, dtype=float), np.asarray(du, dtype=float) / omega)
