@@ -174,3 +174,19 @@ def test_compiled_slow_flow_integrator_matches_scipy(wake_phase_frame: bool,
         assert got == pytest.approx(want, rel=1e-7)
     if method == "rosenbrock":  # A-stable: steps grow far beyond the explicit limit (~9)
         assert np.max(np.diff(times)) > 50.0
+
+
+@pytest.mark.parametrize("method", ["rosenbrock", "dopri"])
+def test_slow_flow_integration_lands_exactly_on_awkward_end_times(method: str) -> None:
+    """A step that ends a rounding error short of t_end must not leave a sliver of a step
+    (which once made the step-size check report an underflow)."""
+    from vivgym.physics.slow_integrator import integrate_slow_flow
+
+    system = paper("fig4")
+    basis = modal_basis(system)
+    omega_s = system.shedding_frequency(basis.omega, -0.1)
+    co = slow_flow_coefficients(rom_parameters(system, basis, omega_s), basis.omega)
+    z0 = np.array([0.0, 0.0, 0.0115, 0.0])
+    for t_end in (7432.459547813462, 1234.5678901234567, 0.1 + 0.2):
+        times, _ = integrate_slow_flow(z0, co, t_end, rtol=1e-9, atol=1e-13, method=method)
+        assert times[-1] == t_end

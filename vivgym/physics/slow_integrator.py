@@ -52,14 +52,17 @@ def _dopri(z0: NDArray, k: NDArray, t_end: float, rtol: float, atol: float, firs
     z = z0.copy()
     trial = np.empty(n)
     t = 0.0
-    h = first
+    h_ctrl = first
     count = 0
     times[0] = 0.0
     states[0, :n] = z
     _rhs(z, k, stages[0], wake_frame)
     capacity = times.shape[0]
     while t < t_end:
-        h = min(h, t_end - t, max_step)
+        h = min(h_ctrl, max_step)
+        last = t + h >= t_end
+        if last:  # land exactly on t_end (no sliver of a step left over)
+            h = t_end - t
         for s in range(1, 7):
             for i in range(n):
                 acc = 0.0
@@ -78,7 +81,7 @@ def _dopri(z0: NDArray, k: NDArray, t_end: float, rtol: float, atol: float, firs
             e = h * (high - low) / scale
             err = max(err, abs(e))
         if err <= 1.0:
-            t += h
+            t = t_end if last else t + h
             for i in range(n):
                 z[i] = trial[i]  # stage 7 is evaluated at the 5th-order solution (FSAL)
                 stages[0, i] = stages[6, i]
@@ -90,8 +93,8 @@ def _dopri(z0: NDArray, k: NDArray, t_end: float, rtol: float, atol: float, firs
                 times[capacity - 1] = t
                 states[capacity - 1, :n] = z
         factor = 5.0 if err == 0.0 else min(5.0, max(0.2, 0.9 * err ** -0.2))
-        h *= factor
-        if h < 1e-12 * max(1.0, t_end):
+        h_ctrl = h * factor
+        if h_ctrl < 1e-12 * max(1.0, t_end) and t < t_end:
             return -1
     return min(count, capacity - 1)
 
@@ -230,7 +233,7 @@ def _rosenbrock(z0: NDArray, k: NDArray, t_end: float, rtol: float, atol: float,
     jac = np.empty((3, 3))
     m = np.empty((3, 3))
     t = 0.0
-    h = first
+    h_ctrl = first
     count = 0
     times[0] = 0.0
     states[0, :3] = y
@@ -240,7 +243,10 @@ def _rosenbrock(z0: NDArray, k: NDArray, t_end: float, rtol: float, atol: float,
     wake_frame_rhs(y, k, f0)
     _wake_frame_jacobian(y, k, jac)
     while t < t_end:
-        h = min(h, t_end - t, max_step)
+        h = min(h_ctrl, max_step)
+        last = t + h >= t_end
+        if last:  # land exactly on t_end (no sliver of a step left over)
+            h = t_end - t
         for i in range(3):
             for j in range(3):
                 m[i, j] = -jac[i, j]
@@ -269,7 +275,7 @@ def _rosenbrock(z0: NDArray, k: NDArray, t_end: float, rtol: float, atol: float,
             scale = atol + rtol * max(abs(y[i]), abs(y_new[i]))
             err = max(err, abs(e) / scale)
         if err <= 1.0 and y_new[2] > 0.0:
-            t += h
+            t = t_end if last else t + h
             for i in range(3):
                 y[i] = y_new[i]
             wake_frame_rhs(y, k, f0)
@@ -284,7 +290,7 @@ def _rosenbrock(z0: NDArray, k: NDArray, t_end: float, rtol: float, atol: float,
         factor = 4.0 if err == 0.0 else min(4.0, max(0.2, 0.9 * err ** -0.25))
         if y_new[2] <= 0.0:
             factor = 0.25
-        h *= factor
-        if h < 1e-12 * max(1.0, t_end):
+        h_ctrl = h * factor
+        if h_ctrl < 1e-12 * max(1.0, t_end) and t < t_end:
             return -1
     return min(count, capacity - 1)
