@@ -1,0 +1,148 @@
+"""Wind scenarios: the flow speed relative to a reference, ``u(τ) = V(τ)/V_ref``.
+
+By the Strouhal law the shedding frequency follows the wind, ``ω̄_s(τ) = ω_ref u(τ)``, so a
+scenario is a positive, dimensionless speed history. Stochastic scenarios act on ``log u``, so
+that the speed stays positive without clipping:
+
+- ``constant``: ``u = speed``;
+- ``ramp``: linear from ``speed`` to ``end_speed`` over ``ramp_time``, constant after;
+- ``ou``: ``log(u/speed)`` is an Ornstein–Uhlenbeck process with stationary standard deviation
+  ``std`` and correlation time ``correlation_time`` (sampled exactly at the given times);
+- ``gusts``: at Poisson times of rate ``gust_rate`` the speed steps to ``speed · exp(N(0,
+  gust_std²))`` and holds;
+- ``replay``: linear interpolation of a user series ``(series_time, series_speed)``; times
+  outside the series are an error, not an extrapolation.
+
+Every draw comes from the ``numpy.random.Generator`` passed in (the environment's
+``np_random``), so a seed fixes the whole history.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from vivgym.errors import ConfigError
+
+__all__ = ["WIND_KINDS", "WindScenario", "sample_wind"]
+
+WIND_KINDS = ("constant", "ramp", "ou", "gusts", "replay")
+
+
+def _positive(value: float, key: str, *, allow_zero: bool = False) -> None:
+    if not (math.isfinite(value) and (value >= 0.0 if allow_zero else value > 0.0)):
+        bound = ">= 0" if allow_zero else "> 0"
+        raise ConfigError(f"wind.{key}: must be finite and {bound}, got {value!r}")
+
+
+@dataclass(frozen=True)
+class WindScenario:
+    """A wind-speed scenario (see the module docstring for each ``kind``).
+
+    Parameters
+    ----------
+    kind : {"constant", "ramp", "ou", "gusts", "replay"}
+        The process.
+    speed : float
+        ``u`` at the start (constant, ramp) or the median speed (ou, gusts); ``> 0``.
+    end_speed, ramp_time : float
+        Ramp target and duration ``τ`` (``> 0``).
+    std, correlation_time : float
+        Stationary standard deviation of ``log u`` (``≥ 0``) and correlation time ``τ`` of the
+        Ornstein–Uhlenbeck drift.
+    gust_rate, gust_std : float
+        Mean number of gust steps per unit ``τ`` and standard deviation of ``log u`` after a
+        step.
+    series_time, series_speed : tuple of float
+        The replayed series: strictly increasing times and positive speeds.
+    """
+
+    kind: str = "constant"
+    speed: float = 1.0
+    end_speed: float = 1.0
+    ramp_time: float = 1.0
+    std: float = 0.0
+    correlation_time: float = 1.0
+    gust_rate: float = 0.0
+    gust_std: float = 0.0
+    series_time: tuple[float, ...] = ()
+    series_speed: tuple[float, ...] = ()
+
+    def __post_init__(self) -> None:
+        if self.kind not in WIND_KINDS:
+            raise ConfigError(f"wind.kind: must be one of {', '.join(WIND_KINDS)}, "
+                              f"got {self.kind!r}")
+        _positive(self.speed, "speed")
+        _positive(self.end_speed, "end_speed")
+        _positive(self.ramp_time, "ramp_time")
+        _positive(self.std, "std", allow_zero=True)
+        _positive(self.correlation_time, "correlation_time")
+        _positive(self.gust_rate, "gust_rate", allow_zero=True)
+        _positive(self.gust_std, "gust_std", allow_zero=True)
+        object.__setattr__(self, "series_time", tuple(float(t) for t in self.series_time))
+        object.__setattr__(self, "series_speed", tuple(float(v) for v in self.series_speed))
+        if self.kind == "replay":
+            t = np.array(self.series_time)
+            v = np.array(self.series_speed)
+            if len(t) < 2 or len(t) != len(v):
+                raise ConfigError("wind.series_time/series_speed: need two or more (time, "
+                                  f"speed) pairs of equal length, got {len(t)} and {len(v)}")
+            if not np.all(np.isfinite(t)) or np.any(np.diff(t) <= 0.0):
+                raise ConfigError("wind.series_time: must be finite and strictly increasing")
+            if not np.all(np.isfinite(v)) or np.any(v <= 0.0):
+                raise ConfigError("wind.series_speed: every speed must be finite and > 0")
+
+
+def sample_wind(scenario: WindScenario, times: ArrayLike,
+                rng: np.random.Generator) -> NDArray[np.float64]:
+    """The relative wind speed ``u`` at ``times`` (non-decreasing, starting at any ``τ``).
+
+    Parameters
+    ----------
+    scenario : WindScenario
+        The process.
+    times : array_like, shape (m,)
+        Sample times ``τ``.
+    rng : numpy.random.Generator
+        Source of every random draw.
+
+    Returns
+    -------
+    ndarray, shape (m,)
+        Positive speeds.
+    """
+    t = np.asarray(times, dtype=float)
+    if t.ndim != 1 or len(t) == 0 or not np.all(np.isfinite(t)) or np.any(np.diff(t) < 0.0):
+        raise ValueError("times: expected a non-empty, finite, non-decreasing 1-D array")
+    s = scenario
+    if s.kind == "constant":
+        return np.full(t.shape, s.speed)
+    if s.kind == "ramp":
+        frac = np.clip((t - t[0]) / s.ramp_time, 0.0, 1.0)
+        return s.speed + (s.end_speed - s.speed) * frac
+    if s.kind == "ou":
+        x = np.empty(t.shape)
+        x[0] = s.std * rng.standard_normal()  # start in the stationary distribution
+        decay = np.exp(-np.diff(t) / s.correlation_time)
+        noise = rng.standard_normal(len(t) - 1)
+        for i in range(1, len(t)):
+            x[i] = x[i - 1] * decay[i - 1] + s.std * math.sqrt(1.0 - decay[i - 1] ** 2) \
+                * noise[i - 1]
+        return s.speed * np.exp(x)
+    if s.kind == "gusts":
+        counts = rng.poisson(s.gust_rate * np.diff(t))
+        levels = s.gust_std * rng.standard_normal(len(t))  # the level after a step at i
+        x = np.empty(t.shape)
+        x[0] = 0.0
+        for i in range(1, len(t)):
+            x[i] = levels[i] if counts[i - 1] > 0 else x[i - 1]
+        return s.speed * np.exp(x)
+    # replay
+    st = np.array(s.series_time)
+    if t[0] < st[0] or t[-1] > st[-1]:
+        raise ValueError(f"times: the replayed series covers [{st[0]:g}, {st[-1]:g}], "
+                         f"asked for [{t[0]:g}, {t[-1]:g}]")
+    return np.interp(t, st, np.array(s.series_speed))
