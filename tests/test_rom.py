@@ -13,7 +13,7 @@ from vivgym.physics.basis import modal_basis
 from vivgym.physics.integrators import LawsonBatch, integrate_reference
 from vivgym.physics.modes import natural_frequencies
 from vivgym.physics.rom import energy, linear_matrix, rhs, rom_parameters
-from vivgym.simulation import _measure, initial_state, simulate_steady
+from vivgym.simulation import initial_state, measure_oscillation, simulate_steady
 
 PAPER = Path(__file__).resolve().parent.parent / "configs" / "paper"
 
@@ -213,12 +213,12 @@ def _fast_vs_reference(system: System, sigma: float, precision: str = "float64")
     x_end, _ = fast.advance(x, spp * 360)
     _, rec = fast.advance(x_end, spp * 40, stride=1)
     t = fast.h[0] * np.arange(rec.shape[1])
-    a_fast = _measure(t, rec[0], p, 0)[0]
+    a_fast = measure_oscillation(t, rec[0], p, 0)[0]
     period = 2 * np.pi / omega_s
     t_eval = 360 * period + t
     sol = integrate_reference(p, x[0], (0.0, t_eval[-1]), t_eval=t_eval, rtol=1e-10,
                               atol=1e-13)
-    a_ref = _measure(t_eval, sol.y.T, p, 0)[0]
+    a_ref = measure_oscillation(t_eval, sol.y.T, p, 0)[0]
     return a_fast / a_ref - 1.0
 
 

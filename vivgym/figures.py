@@ -11,10 +11,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import numpy as np
-
 from vivgym.cli.compare import plot_comparison
-from vivgym.cli.frc import curve_for
+from vivgym.cli.frc import curve_for, curve_values, draw_curve
 from vivgym.comparison import compare
 from vivgym.config import ParameterSet, load_parameter_set, with_override
 from vivgym.physics.response import harmonic_envelope
@@ -49,26 +47,11 @@ def _frc_figure(parameter_set: ParameterSet, path: Path) -> None:
     for ax, (panel, variants) in zip(axes[0], panels, strict=True):
         for index, (label, system) in enumerate(variants):
             curve, basis = curve_for(system, (lo, hi), points=2000)
-            eps2 = system.scaling.epsilon ** 2
-            value = curve.q if quantity == "q" else abs(basis.y_midspan) * curve.a
-            sigma = curve.detuning / eps2
-            color = f"C{index}"
-            for branch in np.unique(curve.branch):
-                sel = np.flatnonzero(curve.branch == branch)
-                stable = curve.stable[sel]
-                cuts = np.flatnonzero(np.diff(stable.astype(int))) + 1
-                for run in np.split(np.arange(len(sel)), cuts):
-                    run = np.arange(max(run[0] - 1, 0), run[-1] + 1)
-                    ax.plot(sigma[sel][run], value[sel][run], color=color, lw=1.3,
-                            ls="-" if stable[run[-1]] else "--")
-            if label:  # legend entry drawn solid whatever the first segment's stability
-                ax.plot([], [], color=color, lw=1.3, label=label)
-            ax.plot(sigma[curve.fold], value[curve.fold], "o", mfc="none", color=color, ms=4)
-        ax.set_xlabel(r"detuning $\sigma$")
-        ax.set_ylabel("wake amplitude $q$" if quantity == "q"
-                      else r"cable amplitude $|w(0.5)|$ (unscaled)")
+            value, ylabel = curve_values(curve, basis.y_midspan, quantity)
+            draw_curve(ax, curve, curve.detuning / system.scaling.epsilon ** 2, value,
+                       f"C{index}", label)
+            ax.set_ylabel(ylabel)
         ax.set_title(panel or parameter_set.title, fontsize=9)
-        ax.grid(alpha=0.3)
         if any(label for label, _ in variants):
             ax.legend(fontsize=7)
     fig.suptitle(f"{parameter_set.title}  (slow flow; solid stable, dashed unstable, "

@@ -13,7 +13,8 @@ from vivgym.physics.integrators import DEFAULT_STEPS_PER_PERIOD, LawsonBatch
 from vivgym.physics.response import oscillation_amplitude, zero_crossing_frequency
 from vivgym.physics.rom import RomParameters, linear_matrix, rhs, rom_parameters, state_size
 
-__all__ = ["SimulationResult", "initial_state", "simulate_steady", "slow_time_scale"]
+__all__ = ["SimulationResult", "initial_state", "measure_oscillation", "simulate_steady",
+           "slow_time_scale"]
 
 
 @dataclass(frozen=True)
@@ -84,7 +85,10 @@ def slow_time_scale(p: NDArray) -> float:
     return float(1.0 / rates.min()) if len(rates) else float("inf")
 
 
-def _measure(t: NDArray, states: NDArray, p: NDArray, index: int) -> tuple[float, float]:
+def measure_oscillation(t: NDArray, states: NDArray, p: NDArray, index: int
+                        ) -> tuple[float, float]:
+    """Amplitude and frequency of state coordinate ``index`` over sampled ROM ``states``
+    (accelerations from the ROM right-hand side feed the quintic Hermite interpolation)."""
     rates = rhs(np.ascontiguousarray(states.T), np.repeat(p[:, None], len(states), axis=1)).T
     u, du, ddu = states[:, index], rates[:, index], rates[:, index + 1]
     return (oscillation_amplitude(t, u, du, ddu), zero_crossing_frequency(t, u, du, ddu))
@@ -179,8 +183,8 @@ def simulate_steady(system: System, sigma: float, *, duration: float | None = No
         t += measure_steps * h
         if not np.all(np.isfinite(x)):
             break
-        amp_y, freq = _measure(w_t, w_x, p, 0)
-        amp_q, _ = _measure(w_t, w_x, p, 2)
+        amp_y, freq = measure_oscillation(w_t, w_x, p, 0)
+        amp_q, _ = measure_oscillation(w_t, w_x, p, 2)
         measures = (amp_y, amp_q, freq)
         env_t.append(t)
         env_y.append(amp_y)
@@ -204,7 +208,7 @@ def simulate_steady(system: System, sigma: float, *, duration: float | None = No
                      f"--duration")
     amp_abs = []
     for i in range(system.n_absorbers):
-        amp_abs.append(_measure(w_t, w_x, p, 4 + 2 * i)[0] if len(w_t) else np.nan)
+        amp_abs.append(measure_oscillation(w_t, w_x, p, 4 + 2 * i)[0] if len(w_t) else np.nan)
     amp_y, amp_q, freq = measures
     return SimulationResult(
         sigma=float(sigma), omega_y=basis.omega, omega_s=omega_s, amplitude_y=amp_y,

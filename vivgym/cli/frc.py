@@ -16,7 +16,7 @@ from vivgym.physics.slowflow import slow_flow_coefficients
 from vivgym.physics.steady import FrequencyResponse, frequency_response
 from vivgym.plotting import pyplot, save_figure
 
-__all__ = ["add_parser", "curve_for", "plot_curves"]
+__all__ = ["add_parser", "curve_for", "curve_values", "draw_curve", "plot_curves"]
 
 
 def curve_for(system: System, sigma_range: tuple[float, float], points: int = 2000
@@ -40,34 +40,45 @@ def _points(curve: FrequencyResponse, basis: ModalBasis, eps2: float) -> list[di
                                            strict=True)]
 
 
+def draw_curve(ax: object, curve: FrequencyResponse, sigma: np.ndarray, value: np.ndarray,
+               color: str, label: str = "") -> None:
+    """Draw one curve on ``ax``: stable runs solid, unstable dashed, folds circled."""
+    for branch in np.unique(curve.branch):
+        sel = np.flatnonzero(curve.branch == branch)
+        stable = curve.stable[sel]
+        cuts = np.flatnonzero(np.diff(stable.astype(int))) + 1
+        for run in np.split(np.arange(len(sel)), cuts):
+            run = np.arange(max(run[0] - 1, 0), run[-1] + 1)  # runs share their end point
+            ax.plot(sigma[sel][run], value[sel][run], color=color, lw=1.3,
+                    ls="-" if stable[run[-1]] else "--")
+    if label:  # legend entry drawn solid whatever the first segment's stability
+        ax.plot([], [], color=color, lw=1.3, label=label)
+    ax.plot(sigma[curve.fold], value[curve.fold], "o", mfc="none", color=color, ms=4)
+    ax.set_xlabel(r"detuning $\sigma$")
+    ax.grid(alpha=0.3)
+
+
+def curve_values(curve: FrequencyResponse, y_midspan: float, quantity: str
+                 ) -> tuple[np.ndarray, str]:
+    """The plotted quantity (cable midspan amplitude, or wake amplitude ``"q"``) and its
+    axis label."""
+    if quantity == "q":
+        return curve.q, "wake amplitude $q$"
+    return abs(y_midspan) * curve.a, r"cable amplitude $|w(0.5)|$ (unscaled)"
+
+
 def plot_curves(curves: list[tuple[str, FrequencyResponse, float, float]], path: Path,
                 title: str = "", quantity: str = "amplitude_midspan") -> None:
-    """Plot curves (label, curve, ε², |Y(0.5)|): stable branches solid, unstable dashed."""
+    """Plot curves (label, curve, ε², Y(0.5)): stable branches solid, unstable dashed."""
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(7, 4.5))
     for index, (label, curve, eps2, y_mid) in enumerate(curves):
-        color = f"C{index}"
-        value = curve.q if quantity == "q" else abs(y_mid) * curve.a
-        sigma = curve.detuning / eps2
-        for branch in np.unique(curve.branch):
-            sel = curve.branch == branch
-            s, v, st = sigma[sel], value[sel], curve.stable[sel]
-            # split each branch into runs of equal stability
-            cuts = np.flatnonzero(np.diff(st.astype(int))) + 1
-            for run in np.split(np.arange(len(s)), cuts):
-                run = np.arange(max(run[0] - 1, 0), run[-1] + 1)  # join the runs
-                ax.plot(s[run], v[run], color=color, lw=1.4, ls="-" if st[run[-1]] else "--")
-        if label:  # legend entry drawn solid whatever the first segment's stability
-            ax.plot([], [], color=color, lw=1.4, label=label)
-        folds = curve.fold
-        ax.plot(sigma[folds], value[folds], "o", mfc="none", color=color, ms=5)
-    ax.set_xlabel(r"detuning $\sigma$")
-    ax.set_ylabel("wake amplitude $q$" if quantity == "q"
-                  else r"cable amplitude $|w(0.5)|$ (unscaled)")
+        value, ylabel = curve_values(curve, y_mid, quantity)
+        draw_curve(ax, curve, curve.detuning / eps2, value, f"C{index}", label)
+        ax.set_ylabel(ylabel)
     ax.set_title(title + "  (solid: stable, dashed: unstable, o: fold)", fontsize=9)
     if any(label for label, *_ in curves):
         ax.legend(fontsize=8)
-    ax.grid(alpha=0.3)
     save_figure(fig, path)
 
 
