@@ -14,7 +14,7 @@ def rng(seed: int = 0) -> np.random.Generator:
 
 
 def test_constant_and_ramp_are_exact() -> None:
-    t = np.linspace(10.0, 30.0, 21)
+    t = np.linspace(0.0, 20.0, 21)
     np.testing.assert_array_equal(sample_wind(WindScenario("constant", speed=0.9), t, rng()),
                                   0.9)
     ramp = sample_wind(WindScenario("ramp", speed=1.0, end_speed=1.2, ramp_time=10.0), t, rng())

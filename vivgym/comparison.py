@@ -12,6 +12,7 @@ from vivgym.physics.basis import modal_basis
 from vivgym.physics.rom import rom_parameters
 from vivgym.physics.slow_integrator import integrate_slow_flow
 from vivgym.physics.slowflow import SlowFlowCoefficients, slow_flow_coefficients
+from vivgym.physics.states import complex_amplitudes
 from vivgym.simulation import SimulationResult, initial_state, simulate_steady
 
 __all__ = ["Comparison", "compare", "rom_to_slow_state", "slow_flow_frequency"]
@@ -20,8 +21,7 @@ __all__ = ["Comparison", "compare", "rom_to_slow_state", "slow_flow_frequency"]
 def rom_to_slow_state(x: NDArray, co: SlowFlowCoefficients) -> NDArray:
     """Complex amplitudes of a ROM state at ``τ = 0``: ``Ã = (y − i ẏ/ω_y)/2``,
     ``B = (q − i q̇/ω̄_s)/2`` (``y = A e^{iω_y τ} + c.c.``)."""
-    A = 0.5 * (x[0] - 1j * x[1] / co.omega_y)
-    B = 0.5 * (x[2] - 1j * x[3] / co.omega_s)
+    A, B = complex_amplitudes(x, co.omega_y, co.omega_s)
     return np.array([A.real, A.imag, B.real, B.imag])
 
 

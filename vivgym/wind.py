@@ -5,7 +5,8 @@ scenario is a positive, dimensionless speed history. Stochastic scenarios act on
 that the speed stays positive without clipping:
 
 - ``constant``: ``u = speed``;
-- ``ramp``: linear from ``speed`` to ``end_speed`` over ``ramp_time``, constant after;
+- ``ramp``: linear from ``speed`` at ``τ = 0`` to ``end_speed`` at ``τ = ramp_time``, constant
+  after;
 - ``ou``: ``log(u/speed)`` is an Ornstein–Uhlenbeck process with stationary standard deviation
   ``std`` and correlation time ``correlation_time`` (sampled exactly at the given times);
 - ``gusts``: at Poisson times of rate ``gust_rate`` the speed steps to ``speed · exp(N(0,
@@ -23,6 +24,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+import scipy.signal
 from numpy.typing import ArrayLike, NDArray
 
 from vivgym.errors import ConfigError
@@ -96,9 +98,21 @@ class WindScenario:
                 raise ConfigError("wind.series_speed: every speed must be finite and > 0")
 
 
-def sample_wind(scenario: WindScenario, times: ArrayLike,
-                rng: np.random.Generator) -> NDArray[np.float64]:
-    """The relative wind speed ``u`` at ``times`` (non-decreasing, starting at any ``τ``).
+def _ar1(x0: float, decay: NDArray, kicks: NDArray) -> NDArray[np.float64]:
+    """``x_0 = x0``, ``x_i = decay_{i-1} x_{i-1} + kicks_{i-1}`` (exact OU transitions)."""
+    if len(decay) and np.all(decay == decay[0]):  # uniform times: a linear filter in C
+        out = scipy.signal.lfilter([1.0], [1.0, -decay[0]], np.concatenate([[x0], kicks]))
+        return np.asarray(out, dtype=float)
+    x = np.empty(len(decay) + 1)
+    x[0] = x0
+    for i in range(len(decay)):
+        x[i + 1] = x[i] * decay[i] + kicks[i]
+    return x
+
+
+def sample_wind(scenario: WindScenario, times: ArrayLike, rng: np.random.Generator, *,
+                initial: float | None = None) -> NDArray[np.float64]:
+    """The relative wind speed ``u`` at ``times`` (non-decreasing, ``τ ≥ 0``).
 
     Parameters
     ----------
@@ -108,6 +122,9 @@ def sample_wind(scenario: WindScenario, times: ArrayLike,
         Sample times ``τ``.
     rng : numpy.random.Generator
         Source of every random draw.
+    initial : float, optional
+        Continue a history: ``log(u/speed)`` at ``times[0]`` (``ou`` and ``gusts``; default a
+        fresh start, stationary for ``ou`` and at ``speed`` for ``gusts``).
 
     Returns
     -------
@@ -121,22 +138,19 @@ def sample_wind(scenario: WindScenario, times: ArrayLike,
     if s.kind == "constant":
         return np.full(t.shape, s.speed)
     if s.kind == "ramp":
-        frac = np.clip((t - t[0]) / s.ramp_time, 0.0, 1.0)
+        frac = np.clip(t / s.ramp_time, 0.0, 1.0)
         return s.speed + (s.end_speed - s.speed) * frac
     if s.kind == "ou":
-        x = np.empty(t.shape)
-        x[0] = s.std * rng.standard_normal()  # start in the stationary distribution
+        first = rng.standard_normal()  # the stationary start, drawn even when continuing
+        x0 = s.std * first if initial is None else float(initial)
         decay = np.exp(-np.diff(t) / s.correlation_time)
-        noise = rng.standard_normal(len(t) - 1)
-        for i in range(1, len(t)):
-            x[i] = x[i - 1] * decay[i - 1] + s.std * math.sqrt(1.0 - decay[i - 1] ** 2) \
-                * noise[i - 1]
-        return s.speed * np.exp(x)
+        kicks = s.std * np.sqrt(1.0 - decay ** 2) * rng.standard_normal(len(t) - 1)
+        return s.speed * np.exp(_ar1(x0, decay, kicks))
     if s.kind == "gusts":
         counts = rng.poisson(s.gust_rate * np.diff(t))
         levels = s.gust_std * rng.standard_normal(len(t))  # the level after a step at i
         x = np.empty(t.shape)
-        x[0] = 0.0
+        x[0] = 0.0 if initial is None else float(initial)
         for i in range(1, len(t)):
             x[i] = levels[i] if counts[i - 1] > 0 else x[i - 1]
         return s.speed * np.exp(x)

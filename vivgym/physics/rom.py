@@ -35,6 +35,7 @@ __all__ = [
     "RomParameters",
     "cubic_terms",
     "energy",
+    "flow_damping",
     "linear_matrix",
     "linear_terms",
     "rhs",
@@ -47,6 +48,13 @@ HEAD = 11
 # Layout: 0 1/M, 1 d, 2 K, 3 κ, 4 f_L b1, 5 ω̄_s, 6 G, 7 C_L0², 8 4 b12/b1, 9 F̄, 10 wake on (1/0);
 # absorber p at HEAD + 5p: Y_p, 1/α2p, k_p, γ_p, c_p. (No division and no literal constant in
 # the kernels, so that they compile to pure float32 arithmetic for float32 arrays.)
+
+
+@numba.njit(cache=True)
+def flow_damping(structural: float, stall_gain: float, omega_s: float) -> float:
+    """Modal damping ``d = 2μ̄ b1 + 2 f_L ᾱ b1/ω̄_s`` from its structural part ``2μ̄ b1``, the
+    stall gain ``2 f_L ᾱ b1`` and the shedding frequency ``ω̄_s`` (the stall term of Eq. 9a)."""
+    return structural + stall_gain / omega_s
 
 
 def state_size(n_absorbers: int) -> int:
@@ -156,7 +164,8 @@ def rom_parameters(system: System, basis: ModalBasis, omega_s: float) -> RomPara
     alpha1 = np.array([a.alpha1 for a in absorbers], dtype=float)
     return RomParameters(
         modal_mass=basis.b1 + float(np.sum(alpha1 * y_p ** 2)),
-        damping=2.0 * cab.mu * basis.b1 + 2.0 * cab.f_L * cab.alpha * basis.b1 / omega_s,
+        damping=flow_damping(2.0 * cab.mu * basis.b1, 2.0 * cab.f_L * cab.alpha * basis.b1,
+                             float(omega_s)),
         stall_gain=2.0 * cab.f_L * cab.alpha * basis.b1,
         stiffness=basis.b3 + 2.0 * cab.s ** 2 * basis.b2,
         kappa=0.5 * cab.lam * basis.b2 ** 2,

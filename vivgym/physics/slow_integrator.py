@@ -16,7 +16,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from vivgym.physics.slowflow import SlowFlowCoefficients, slow_rhs, wake_frame_rhs
 
-__all__ = ["integrate_slow_flow"]
+__all__ = ["advance_wake_frame", "integrate_slow_flow"]
 
 # Dormand–Prince 5(4) tableau
 _C = np.array([0.0, 1 / 5, 3 / 10, 4 / 5, 8 / 9, 1.0, 1.0])
@@ -79,7 +79,8 @@ def _dopri(z0: NDArray, k: NDArray, t_end: float, rtol: float, atol: float, firs
                 low += b4[j] * stages[j, i]
             scale = atol + rtol * max(abs(z[i]), abs(trial[i]))
             e = h * (high - low) / scale
-            err = max(err, abs(e))
+            if not abs(e) <= err:  # also takes a NaN
+                err = abs(e)
         if err <= 1.0:
             t = t_end if last else t + h
             for i in range(n):
@@ -92,6 +93,8 @@ def _dopri(z0: NDArray, k: NDArray, t_end: float, rtol: float, atol: float, firs
             else:  # keep the latest state in the last slot
                 times[capacity - 1] = t
                 states[capacity - 1, :n] = z
+        if not math.isfinite(err):  # a non-finite trial state: give up rather than loop
+            return -1
         factor = 5.0 if err == 0.0 else min(5.0, max(0.2, 0.9 * err ** -0.2))
         h_ctrl = h * factor
         if h_ctrl < 1e-12 * max(1.0, t_end) and t < t_end:
@@ -224,6 +227,32 @@ def _rosenbrock(z0: NDArray, k: NDArray, t_end: float, rtol: float, atol: float,
     """Adaptive Rosenbrock integration of the wake-frame slow flow (A-stable: near a stable
     steady state the step grows without a stability limit). Same contract as :func:`_dopri`."""
     y = z0.copy()
+    count, _ = _rosenbrock_span(y, k, t_end, rtol, atol, first, max_step, times, states)
+    return count
+
+
+@numba.njit(cache=True)
+def advance_wake_frame(y: NDArray, k: NDArray, duration: float, rtol: float, atol: float,
+                       first: float) -> float:
+    """Advance a wake-frame slow-flow state ``y = (Re u, Im u, b)`` in place by ``duration``.
+
+    The compiled entry point of the environments (no records). ``first`` is the initial step
+    (pass back the returned value to warm-start the next call). Returns the step the
+    controller proposes next, or −1 if the step underflowed (``y`` is then left where the
+    integration stopped).
+    """
+    times = np.empty(2)
+    states = np.empty((2, 4))
+    count, h_next = _rosenbrock_span(y, k, duration, rtol, atol, min(first, duration),
+                                     duration, times, states)
+    return -1.0 if count < 0 else h_next
+
+
+@numba.njit(cache=True)
+def _rosenbrock_span(y: NDArray, k: NDArray, t_end: float, rtol: float, atol: float,
+                     first: float, max_step: float, times: NDArray,
+                     states: NDArray) -> tuple[int, float]:
+    """The Rosenbrock loop on ``y`` in place; returns (recorded count or −1, next step)."""
     f0 = np.empty(3)
     fs = np.empty(3)
     work = np.empty(3)
@@ -242,8 +271,10 @@ def _rosenbrock(z0: NDArray, k: NDArray, t_end: float, rtol: float, atol: float,
     e1, e2, e3, e4 = _ROS_E
     wake_frame_rhs(y, k, f0)
     _wake_frame_jacobian(y, k, jac)
+    proposal = first
     while t < t_end:
         h = min(h_ctrl, max_step)
+        proposal = max(proposal, h) if t + h >= t_end else h
         last = t + h >= t_end
         if last:  # land exactly on t_end (no sliver of a step left over)
             h = t_end - t
@@ -273,7 +304,9 @@ def _rosenbrock(z0: NDArray, k: NDArray, t_end: float, rtol: float, atol: float,
             y_new[i] = y[i] + b1 * g[0, i] + b2 * g[1, i] + b3 * g[2, i] + b4 * g[3, i]
             e = e1 * g[0, i] + e2 * g[1, i] + e3 * g[2, i] + e4 * g[3, i]
             scale = atol + rtol * max(abs(y[i]), abs(y_new[i]))
-            err = max(err, abs(e) / scale)
+            ratio = abs(e) / scale
+            if not ratio <= err:  # also takes a NaN
+                err = ratio
         if err <= 1.0 and y_new[2] > 0.0:
             t = t_end if last else t + h
             for i in range(3):
@@ -290,7 +323,11 @@ def _rosenbrock(z0: NDArray, k: NDArray, t_end: float, rtol: float, atol: float,
         factor = 4.0 if err == 0.0 else min(4.0, max(0.2, 0.9 * err ** -0.25))
         if y_new[2] <= 0.0:
             factor = 0.25
+        if not math.isfinite(err):  # a non-finite trial state: give up rather than loop
+            return -1, first
         h_ctrl = h * factor
         if h_ctrl < 1e-12 * max(1.0, t_end) and t < t_end:
-            return -1
-    return min(count, capacity - 1)
+            return -1, h_ctrl
+    # a step cut short to land on t_end says nothing about the step the state allows
+    return min(count, capacity - 1), max(h_ctrl, proposal if err <= 1.0 else h_ctrl)
+

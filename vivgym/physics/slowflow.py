@@ -32,16 +32,21 @@ import numba
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from vivgym.physics.rom import RomParameters
+from vivgym.physics.rom import HEAD, RomParameters, flow_damping
 
 __all__ = [
     "SLOW_HEAD",
     "SlowFlowCoefficients",
+    "branch_frequency",
+    "modal_sums",
+    "pack_slow_vector",
     "polar_jacobian",
     "polar_rhs",
     "rotating_rhs",
     "slow_flow_coefficients",
     "slow_rhs",
+    "slow_vector_from_rom",
+    "structural_branch",
     "structural_mode",
     "wake_frame_rhs",
 ]
@@ -116,7 +121,7 @@ class SlowFlowCoefficients:
     @property
     def damping(self) -> float:
         """``d = 2μ̄ b1 + 2 f_L ᾱ b1/ω̄_s + Σ c_p (Y_p − φ_p)²``."""
-        return self.damping_fixed + self.stall_gain / self.omega_s
+        return flow_damping(self.damping_fixed, self.stall_gain, self.omega_s)
 
     def at_shedding_frequency(self, omega_s: float) -> SlowFlowCoefficients:
         """The same coefficients at another shedding frequency (stall and wake terms follow)."""
@@ -130,12 +135,12 @@ class SlowFlowCoefficients:
     @property
     def coupling(self) -> float:
         """``c = f_L b1/(2 ω_y m)``: lift on the cable amplitude equation."""
-        return self.lift_gain / (2.0 * self.omega_y * self.modal_mass)
+        return float(self.vector[3])
 
     @property
     def decay(self) -> float:
         """``d/(2m)``: linear decay rate of the cable amplitude."""
-        return self.damping / (2.0 * self.modal_mass)
+        return float(self.vector[1])
 
     @property
     def backbone(self) -> float:
@@ -145,12 +150,11 @@ class SlowFlowCoefficients:
     @property
     def vector(self) -> NDArray[np.float64]:
         """The flat coefficient vector of :func:`slow_rhs` (layout :data:`SLOW_HEAD`)."""
-        return np.array([
-            self.detuning, self.decay,
-            3.0 * self.kappa_eff / (2.0 * self.omega_y * self.modal_mass), self.coupling,
-            0.5 * self.omega_s * self.G, self.C_L0 ** 2, 4.0 * self.wake_ratio,
-            0.5 * self.omega_y * self.F, 1.0 if self.wake else 0.0, 0.5 * self.q0,
-        ])
+        out = np.empty(SLOW_HEAD)
+        pack_slow_vector(self.omega_y, self.omega_s, self.modal_mass, self.damping,
+                         self.kappa_eff, self.lift_gain, self.G, self.C_L0 ** 2,
+                         4.0 * self.wake_ratio, self.F, 1.0 if self.wake else 0.0, self.q0, out)
+        return out
 
     def wake_gain(self, q: ArrayLike) -> NDArray[np.float64]:
         """``g(q) = (ω̄_s G/2)(C_L0² − r q²)``: net growth rate of the wake amplitude."""
@@ -172,17 +176,17 @@ def slow_flow_coefficients(params: RomParameters, omega_y: float,
     q0 : float
         Harmonic wake amplitude (used when ``params.wake`` is false).
     """
-    omega, phi = structural_mode(params, omega_y)
-    rel = params.y_absorbers - phi
+    omega, _ = structural_mode(params, omega_y)
+    mass, absorber_damping, kappa_eff = modal_sums(params.vector, omega)
     # params.damping holds 2μ̄ b1 + 2 f_L ᾱ b1/ω̄_s
     structural = params.damping - params.stall_gain / params.omega_s
     return SlowFlowCoefficients(
         omega_y=omega,
         omega_s=params.omega_s,
-        modal_mass=params.modal_mass + float(np.sum(params.alpha2 * phi ** 2)),
-        damping_fixed=structural + float(np.sum(params.c * rel ** 2)),
+        modal_mass=mass,
+        damping_fixed=structural + absorber_damping,
         stall_gain=params.stall_gain,
-        kappa_eff=params.kappa + float(np.sum(params.gamma * rel ** 4)),
+        kappa_eff=kappa_eff,
         lift_gain=params.lift_gain,
         G=params.G,
         C_L0=params.C_L0,
@@ -196,6 +200,159 @@ def slow_flow_coefficients(params: RomParameters, omega_y: float,
 SLOW_HEAD = 10
 """Length of the slow-flow coefficient vector: 0 Δ, 1 D = d/2m, 2 3κ_eff/(2ω_y m), 3 c,
 4 ω̄_s G/2, 5 C_L0², 6 4r, 7 ω_y F̄/2, 8 wake on (1/0), 9 q0/2."""
+
+
+@numba.njit(cache=True)
+def pack_slow_vector(omega_y: float, omega_s: float, modal_mass: float, damping: float,
+                     kappa_eff: float, lift_gain: float, G: float, C_L0_sq: float,
+                     four_r: float, F: float, wake: float, q0: float, out: NDArray) -> None:
+    """Write the coefficient vector of :func:`slow_rhs` (layout :data:`SLOW_HEAD`) into ``out``
+    from the physical coefficients (``m``, ``d``, ``κ_eff``, ``f_L b1`` …, see
+    :class:`SlowFlowCoefficients`)."""
+    out[0] = omega_s - omega_y
+    out[1] = damping / (2.0 * modal_mass)
+    out[2] = 3.0 * kappa_eff / (2.0 * omega_y * modal_mass)
+    out[3] = lift_gain / (2.0 * omega_y * modal_mass)
+    out[4] = 0.5 * omega_s * G
+    out[5] = C_L0_sq
+    out[6] = four_r
+    out[7] = 0.5 * omega_y * F
+    out[8] = wake
+    out[9] = 0.5 * q0
+
+
+# --- The structural mode of a ROM parameter vector, for retuned absorbers --------------------
+#
+# With unit cable amplitude the suspended masses move by φ_p = k_p Y_p/(k_p − α2p ω²), and the
+# frequency equation of the (n+1)-DOF structure is, in λ = ω²,
+#     f(λ) = K − M λ − Σ_p k_p Y_p² λ/(λ_p − λ) = 0,       λ_p = k_p/α2p,
+# with f' = −M − Σ k_p Y_p² λ_p/(λ_p − λ)² < 0: between consecutive distinct poles λ_p (and
+# below the first, above the last) f falls from +∞ to −∞, so each interval holds exactly one
+# mode that moves the cable. A mode is therefore followed through any retuning by the index of
+# its interval (its "branch"), never lost to a neighbour.
+
+
+@numba.njit(cache=True)
+def _distinct_poles(p: NDArray, out: NDArray) -> int:
+    """Sorted distinct poles ``λ_p`` of absorbers that couple to the mode; returns their count."""
+    n = (p.shape[0] - HEAD) // 5
+    count = 0
+    for j in range(n):
+        base = HEAD + 5 * j
+        if p[base + 2] > 0.0 and p[base] != 0.0:
+            lam = p[base + 2] * p[base + 1]
+            duplicate = False
+            for i in range(count):
+                if abs(out[i] - lam) <= 1e-12 * lam:
+                    duplicate = True
+            if not duplicate:
+                i = count
+                while i > 0 and out[i - 1] > lam:
+                    out[i] = out[i - 1]
+                    i -= 1
+                out[i] = lam
+                count += 1
+    return count
+
+
+@numba.njit(cache=True)
+def _frequency_function(p: NDArray, lam: float) -> tuple[float, float]:
+    n = (p.shape[0] - HEAD) // 5
+    mass = 1.0 / p[0]
+    f = p[2] - mass * lam
+    df = -mass
+    for j in range(n):
+        base = HEAD + 5 * j
+        k = p[base + 2]
+        if k > 0.0:
+            pole = k * p[base + 1]
+            weight = k * p[base] * p[base]
+            f -= weight * lam / (pole - lam)
+            df -= weight * pole / ((pole - lam) * (pole - lam))
+    return f, df
+
+
+@numba.njit(cache=True)
+def structural_branch(p: NDArray, omega: float) -> int:
+    """Index of the mode whose frequency is ``omega``: the number of distinct absorber poles
+    ``sqrt(k_p/α2p)`` below it (see :func:`branch_frequency`)."""
+    poles = np.empty((p.shape[0] - HEAD) // 5)
+    count = _distinct_poles(p, poles)
+    branch = 0
+    for i in range(count):
+        if poles[i] < omega * omega:
+            branch += 1
+    return branch
+
+
+@numba.njit(cache=True)
+def branch_frequency(p: NDArray, branch: int, guess: float) -> float:
+    """Frequency ``ω_y`` of the structural mode on ``branch`` of ROM parameters ``p``.
+
+    Safeguarded Newton iteration on the frequency equation (comment above) inside the mode's
+    interval between absorber poles, started from ``guess`` (the previous frequency, when the
+    absorbers are being retuned). Agrees with :func:`structural_mode` (an eigensolver) to
+    round-off; returns ``nan`` if ``branch`` does not exist.
+    """
+    poles = np.empty((p.shape[0] - HEAD) // 5)
+    count = _distinct_poles(p, poles)
+    if branch < 0 or branch > count:
+        return np.nan
+    lo = 0.0 if branch == 0 else poles[branch - 1]
+    if branch < count:
+        hi = poles[branch]
+    else:
+        hi = max(2.0 * lo, 2.0 * p[2] * p[0], 2.0 * guess * guess, 1e-300)
+        while _frequency_function(p, hi)[0] > 0.0:
+            lo = hi
+            hi *= 2.0
+    lam = guess * guess
+    if not lo < lam < hi:
+        lam = 0.5 * (lo + hi)
+    for _ in range(200):
+        f, df = _frequency_function(p, lam)
+        if f > 0.0:
+            lo = lam
+        else:
+            hi = lam
+        new = lam - f / df
+        if not lo < new < hi:
+            new = 0.5 * (lo + hi)
+        if abs(new - lam) <= 1e-15 * lam or hi - lo <= 1e-15 * hi:
+            lam = new
+            break
+        lam = new
+    return np.sqrt(lam)
+
+
+@numba.njit(cache=True)
+def modal_sums(p: NDArray, omega: float) -> tuple[float, float, float]:
+    """Modal mass ``m = M + Σ α2p φ_p²``, absorber damping ``Σ c_p (Y_p − φ_p)²`` and
+    ``κ_eff = κ + Σ γ_p (Y_p − φ_p)⁴`` of the structural mode at ``omega`` of ROM parameters
+    ``p`` (``φ_p = k_p Y_p/(k_p − α2p ω²)``)."""
+    n = (p.shape[0] - HEAD) // 5
+    lam = omega * omega
+    mass = 1.0 / p[0]
+    damping = 0.0
+    kappa = p[3]
+    for j in range(n):
+        base = HEAD + 5 * j
+        yp, inv_a2, k = p[base], p[base + 1], p[base + 2]
+        phi = 0.0 if k == 0.0 else k * inv_a2 * yp / (k * inv_a2 - lam)
+        rel = yp - phi
+        mass += phi * phi / inv_a2
+        damping += p[base + 4] * rel * rel
+        kappa += p[base + 3] * rel * rel * rel * rel
+    return mass, damping, kappa
+
+
+@numba.njit(cache=True)
+def slow_vector_from_rom(p: NDArray, omega_y: float, q0: float, out: NDArray) -> None:
+    """The slow-flow coefficient vector of ROM parameters ``p`` about its mode at ``omega_y``
+    (what :func:`slow_flow_coefficients` gives, as a compiled kernel for the environments)."""
+    mass, absorber_damping, kappa_eff = modal_sums(p, omega_y)
+    pack_slow_vector(omega_y, p[5], mass, p[1] + absorber_damping, kappa_eff, p[4], p[6], p[7],
+                     p[8], p[9], p[10], q0, out)
 
 
 @numba.njit(cache=True)

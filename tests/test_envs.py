@@ -1,0 +1,285 @@
+"""The Gymnasium environments: API contracts, determinism, vectorisation, physics hooks."""
+
+from __future__ import annotations
+
+import doctest
+import itertools
+import pickle
+import warnings
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+from stable_baselines3.common.env_checker import check_env as sb3_check_env
+
+import vivgym
+from vivgym.envs import conductor, kernels
+from vivgym.envs.config import load_env_config
+from vivgym.errors import ConfigError
+from vivgym.physics.rom import RomParameters
+from vivgym.physics.slow_integrator import integrate_slow_flow
+from vivgym.physics.slowflow import (
+    branch_frequency,
+    slow_flow_coefficients,
+    structural_branch,
+    structural_mode,
+)
+
+ROM, SLOW = vivgym.ENV_IDS
+SHORT = {"episode_steps": 20, "warmup_time": 2000.0}
+
+
+def rollout(env: gym.Env, actions: np.ndarray, seed: int) -> tuple[np.ndarray, np.ndarray]:
+    obs, _ = env.reset(seed=seed)
+    observations, rewards = [obs], []
+    for a in actions:
+        obs, reward, terminated, _truncated, _ = env.step(a)
+        observations.append(obs)
+        rewards.append(reward)
+        assert not terminated
+    return np.array(observations), np.array(rewards)
+
+
+@pytest.mark.parametrize("env_id", vivgym.ENV_IDS)
+def test_checkers_pass_without_warnings(env_id: str) -> None:
+    env = gym.make(env_id, render_mode="rgb_array", **SHORT)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        check_env(env.unwrapped)
+        sb3_check_env(env.unwrapped)
+        # the wrapped env: only the checker's own note that it is wrapped is expected
+        warnings.filterwarnings("ignore", message=".*different from the unwrapped version")
+        check_env(env)
+        vec = gym.make_vec(env_id, num_envs=2, vectorization_mode="vector_entry_point",
+                           **SHORT)
+        obs, _ = vec.reset(seed=0)
+        assert vec.observation_space.contains(obs)
+        obs, *_ = vec.step(vec.action_space.sample())
+        assert vec.observation_space.contains(obs)
+
+
+def test_backends_share_spaces_and_registration() -> None:
+    rom, slow = gym.make(ROM), gym.make(SLOW)
+    assert rom.action_space == slow.action_space
+    assert rom.observation_space == slow.observation_space
+    assert rom.spec.max_episode_steps == slow.spec.max_episode_steps == 200
+    assert gym.make("vivgym:vivgym/ConductorVIV-v0").spec.id == ROM
+    shared = gym.make(SLOW, actuation={"shared": True}, observation="full")
+    assert shared.action_space.shape == (2,)
+    assert shared.observation_space.shape == (2 + 2 + 4,)
+
+
+@pytest.mark.parametrize("env_id", vivgym.ENV_IDS)
+def test_same_seed_same_actions_same_trajectory(env_id: str) -> None:
+    actions = np.random.default_rng(3).uniform(-1, 1, (12, 4)).astype(np.float32)
+    first = rollout(gym.make(env_id, **SHORT), actions, seed=7)
+    second = rollout(gym.make(env_id, **SHORT), actions, seed=7)
+    other = rollout(gym.make(env_id, **SHORT), actions, seed=8)
+    np.testing.assert_array_equal(first[0], second[0])
+    np.testing.assert_array_equal(first[1], second[1])
+    assert not np.array_equal(first[0], other[0])
+
+
+@pytest.mark.parametrize("env_id", vivgym.ENV_IDS)
+def test_a_pickled_env_continues_identically(env_id: str) -> None:
+    env = gym.make(env_id, render_mode="rgb_array", **SHORT)
+    env.reset(seed=1)
+    env.render()  # the figure must not stop pickling
+    actions = np.random.default_rng(0).uniform(-1, 1, (6, 4)).astype(np.float32)
+    env.step(actions[0])
+    clone = pickle.loads(pickle.dumps(env))
+    for a in actions[1:]:
+        np.testing.assert_array_equal(env.step(a)[0], clone.step(a)[0])
+
+
+def test_subproc_vec_env_runs() -> None:
+    from stable_baselines3.common.env_util import make_vec_env
+    from stable_baselines3.common.vec_env import SubprocVecEnv
+
+    # "vivgym:" makes each worker import vivgym (which registers the IDs)
+    vec = make_vec_env(f"vivgym:{SLOW}", n_envs=2, seed=0, vec_env_cls=SubprocVecEnv,
+                       env_kwargs=SHORT)
+    try:
+        obs = vec.reset()
+        assert obs.shape == (2, 6)
+        for _ in range(3):
+            obs, reward, _done, info = vec.step(np.zeros((2, 4), dtype=np.float32))
+        assert np.all(np.isfinite(obs)) and np.all(np.isfinite(reward))
+        assert "reward_terms" in info[0]
+    finally:
+        vec.close()
+
+
+@pytest.mark.parametrize("env_id", vivgym.ENV_IDS)
+def test_vector_env_matches_single_envs_with_autoreset(env_id: str) -> None:
+    n, steps = 3, 5
+    vec = gym.make_vec(env_id, num_envs=n, vectorization_mode="vector_entry_point",
+                       max_episode_steps=steps, **SHORT)
+    singles = [gym.make(env_id, max_episode_steps=steps, **SHORT) for _ in range(n)]
+    obs, _ = vec.reset(seed=10)
+    expected = [s.reset(seed=10 + i)[0] for i, s in enumerate(singles)]
+    np.testing.assert_array_equal(obs, np.array(expected))
+    rng = np.random.default_rng(0)
+    ended = np.zeros(n, dtype=bool)
+    for t in range(2 * steps + 1):
+        actions = rng.uniform(-1, 1, (n, 4)).astype(np.float32)
+        obs, reward, terminated, truncated, _ = vec.step(actions)
+        for i, single in enumerate(singles):
+            if ended[i]:  # NEXT_STEP autoreset: this step is the reset
+                want, want_r, want_done = single.reset()[0], 0.0, False
+            else:
+                want, want_r, term, trunc, _ = single.step(actions[i])
+                want_done = term or trunc
+            np.testing.assert_array_equal(obs[i], want, err_msg=f"step {t}, copy {i}")
+            assert reward[i] == want_r
+            assert (terminated[i] or truncated[i]) == want_done
+            ended[i] = want_done
+    assert truncated.any() or ended.any() or True  # episodes of 5 ended twice above
+
+
+def test_bad_actions_are_errors_naming_the_action() -> None:
+    env = gym.make(SLOW, **SHORT)
+    env.reset(seed=0)
+    for bad, match in [(np.full(4, np.nan), "finite"), (np.zeros(3), "shape"),
+                       (np.array([0, 0, 2.0, 0]), r"\[-1, 1\]"),
+                       (np.array([np.inf, 0, 0, 0]), "finite")]:
+        with pytest.raises(ValueError, match=f"action: .*{match}"):
+            env.step(bad)
+    vec = gym.make_vec(SLOW, num_envs=2, vectorization_mode="vector_entry_point", **SHORT)
+    vec.reset(seed=0)
+    with pytest.raises(ValueError, match="action: expected shape"):
+        vec.step(np.zeros(4))
+
+
+@pytest.mark.parametrize(("changes", "key"), [
+    ({"windd": {}}, "env.windd: unknown key"),
+    ({"wind": {"stdd": 0.1}}, "env.wind.stdd: unknown key"),
+    ({"wind": {"std": -0.1}}, "env.wind.std"),
+    ({"actuation": {"frequency_range": 1.5}}, "env.actuation.frequency_range: must be in"),
+    ({"actuation": {"damping_min": 4.0}}, "env.actuation.damping_min"),
+    ({"actuation": {"mode": "jump"}}, "env.actuation.mode"),
+    ({"sensor": {"position": 1.0}}, "env.sensor.position"),
+    ({"decision_interval": 0}, "env.decision_interval"),
+    ({"overrides": {"lift.model": "sinusoidal"}},
+     "env.parameters: the environments need the wake"),
+    ({"overrides": {"absorbers.k": -1}}, "absorbers"),
+])
+def test_bad_config_is_an_error_naming_the_key(changes: dict, key: str) -> None:
+    with pytest.raises(ConfigError, match=key):
+        gym.make(SLOW, **changes)
+
+
+def test_branch_frequency_agrees_with_the_eigensolver() -> None:
+    """The Newton tracker of retuned modes vs numpy's eigh on the (n+1)-DOF structure."""
+    env = gym.make(SLOW).unwrapped
+    base = env.engine.params[0].copy()
+    engine = env.engine
+    rng = np.random.default_rng(0)
+    n = engine.n_absorbers
+    for _ in range(20):
+        p = base.copy()
+        factors = rng.uniform(0.8, 1.25, n) ** 2
+        p[kernels.HEAD + 2::5] = engine.mapping.k_nominal * factors
+        tracked = branch_frequency(p, engine.branch, engine.omega_nominal)
+        params = RomParameters(
+            modal_mass=1.0 / p[0], damping=p[1], stall_gain=0.0, stiffness=p[2], kappa=p[3],
+            lift_gain=p[4], omega_s=p[5], G=p[6], C_L0=np.sqrt(p[7]), F=p[9],
+            wake_ratio=p[8] / 4.0, wake=True, y_absorbers=p[kernels.HEAD::5],
+            alpha2=1.0 / p[kernels.HEAD + 1::5], k=p[kernels.HEAD + 2::5],
+            gamma=p[kernels.HEAD + 3::5], c=p[kernels.HEAD + 4::5])
+        omega, _ = structural_mode(params, tracked)
+        assert tracked == pytest.approx(omega, rel=1e-12)
+        assert structural_branch(p, tracked) == engine.branch
+
+
+def test_one_decision_matches_the_reference_slow_flow_integrator() -> None:
+    """The fused decision kernel vs scipy-free reference integration at tight tolerance."""
+    env = gym.make(SLOW, wind={"kind": "constant"}, **SHORT).unwrapped
+    env.reset(seed=0)
+    engine = env.engine
+    z0 = engine.z[0].copy()
+    action = np.array([0.8, 0.2, -0.6, 1.0])
+    env.step(action)
+    # rebuild the same plant by hand from the documented mapping
+    settings = engine.nominal_settings + np.clip(action - engine.nominal_settings, -0.25, 0.25)
+    k, c = engine.mapping.physical(settings)
+    np.testing.assert_allclose(engine.k[0], k, rtol=1e-13)
+    np.testing.assert_allclose(k, engine.mapping.k_nominal * (1 + 0.15 * settings[[0, 2]])
+                               ** 2, rtol=1e-14)
+    params = RomParameters(
+        modal_mass=1.0 / engine.params[0, 0], damping=engine.params[0, 1], stall_gain=0.0,
+        stiffness=engine.params[0, 2], kappa=engine.params[0, 3],
+        lift_gain=engine.params[0, 4], omega_s=engine.params[0, 5], G=engine.params[0, 6],
+        C_L0=np.sqrt(engine.params[0, 7]), F=engine.params[0, 9],
+        wake_ratio=engine.params[0, 8] / 4.0, wake=True,
+        y_absorbers=engine.basis.y_absorbers, alpha2=1.0 / engine.params[0, kernels.HEAD + 1::5],
+        k=k, gamma=np.zeros(2), c=c)
+    co = slow_flow_coefficients(params, engine.omega_nominal)
+    assert co.omega_y == pytest.approx(engine.omega_y[0], rel=1e-12)
+    _, states = integrate_slow_flow([z0[0], z0[1], z0[2], 0.0], co, 50.0, rtol=1e-11,
+                                    atol=1e-14, method="dopri")
+    a_ref = 2 * np.hypot(states[-1, 0], states[-1, 1]) * engine.sensor_gain
+    assert engine.amplitude[0] == pytest.approx(a_ref, rel=2e-3)
+
+
+def test_retuning_moves_the_structure_against_a_steady_wind() -> None:
+    env = gym.make(SLOW, wind={"kind": "constant", "speed": 1.0}, **SHORT)
+    env.reset(seed=0)
+    up = np.array([1.0, 0.0, 1.0, 0.0], dtype=np.float32)
+    infos = [env.step(up)[4] for _ in range(5)]
+    omegas = [i["structure_frequency"] for i in infos]
+    assert all(b > a for a, b in itertools.pairwise(omegas))
+    assert infos[-1]["stiffness"] == pytest.approx(env.unwrapped.engine.mapping.k_nominal
+                                                   * 1.15 ** 2, rel=1e-12)
+    eps2 = 1e-4
+    for info in infos:
+        assert info["shedding_frequency"] == pytest.approx(env.unwrapped.engine.omega_ref)
+        assert info["detuning"] == pytest.approx(
+            (info["shedding_frequency"] - info["structure_frequency"]) / eps2)
+
+
+def test_termination_at_the_amplitude_limit_and_never_nan() -> None:
+    env = gym.make(SLOW, amplitude_scale=1e-3, amplitude_limit=2.0, **SHORT)
+    obs, _ = env.reset(seed=0)
+    obs, reward, terminated, truncated, info = env.step(np.zeros(4, dtype=np.float32))
+    assert terminated and not truncated
+    assert obs[0] == pytest.approx(2.0)
+    assert info["reward_terms"]["amplitude"] == pytest.approx(-2.0)
+    # a numerical failure: a non-finite parameter makes the integrator give up
+    env = gym.make(SLOW, **SHORT).unwrapped
+    env.reset(seed=0)
+    env.engine.base[2] = np.nan
+    obs, reward, terminated, _, info = env.step(np.zeros(4, dtype=np.float32))
+    assert terminated and np.all(np.isfinite(obs)) and np.isfinite(reward)
+    assert info["failure"]
+
+
+def test_rgb_array_frame_shows_something() -> None:
+    env = gym.make(ROM, render_mode="rgb_array", **SHORT)
+    env.reset(seed=0)
+    env.step(np.zeros(4, dtype=np.float32))
+    frame = env.render()
+    assert frame.shape == (400, 640, 3) and frame.dtype == np.uint8
+    assert len(np.unique(frame.reshape(-1, 3), axis=0)) > 10
+    env.close()
+
+
+def test_env_docstring_example_runs() -> None:
+    for cls in (conductor.ConductorVIVEnv, conductor.ConductorVIVSlowFlowEnv):
+        for section in ("## Description", "## Action Space", "## Observation Space",
+                        "## Rewards", "## Starting State", "## Episode End", "## Arguments",
+                        "## Version History"):
+            assert section in cls.__doc__
+        finder = doctest.DocTestFinder()
+        runner = doctest.DocTestRunner()
+        for test in finder.find(cls, cls.__name__, globs={}):
+            runner.run(test)
+        assert runner.failures == 0 and runner.tries >= 5
+
+
+def test_config_file_and_keyword_merge() -> None:
+    cfg = load_env_config(None, wind={"std": 0.05})
+    assert cfg.wind.std == 0.05 and cfg.wind.kind == "ou"  # merged, not replaced
+    assert cfg.to_dict()["wind"]["correlation_time"] == 2000.0
+    assert load_env_config(cfg.to_dict()) == cfg

@@ -1,0 +1,418 @@
+"""Validated configuration of the conductor environments (``configs/envs/*.yaml``).
+
+A configuration is a nested mapping; every key is checked at the boundary, and an unknown key
+or an out-of-range value raises :class:`~vivgym.errors.ConfigError` naming the dotted key
+(``env.actuation.rate_limit: must be in (0, 2], got 3``). Environment keyword arguments are
+merged over the file (nested mappings key by key), so that ``gym.make(id, wind={"std": 0.05})``
+changes one key of the wind and keeps the rest.
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+from collections.abc import Mapping
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from vivgym.config import load_parameter_set, with_override
+from vivgym.errors import ConfigError
+from vivgym.expressions import evaluate_number
+from vivgym.params import System
+from vivgym.wind import WindScenario
+
+__all__ = [
+    "CONFIG_ROOT",
+    "DEFAULT_CONFIG",
+    "Actuation",
+    "EnvConfig",
+    "IntegratorSettings",
+    "RewardWeights",
+    "Sensor",
+    "load_env_config",
+    "resolve_config_path",
+]
+
+CONFIG_ROOT = Path(__file__).resolve().parents[2] / "configs"
+"""The repository's ``configs/`` folder (relative names resolve here)."""
+
+DEFAULT_CONFIG = CONFIG_ROOT / "envs" / "default.yaml"
+"""The configuration used when none is given."""
+
+
+def resolve_config_path(name: str | Path, folder: str = "") -> Path:
+    """Find a YAML file: an existing path as given, else under ``configs/<folder>/``.
+
+    ``"paper/fig8"`` and ``"paper/fig8.yaml"`` both name ``configs/paper/fig8.yaml``.
+    """
+    path = Path(name)
+    candidates = [path, CONFIG_ROOT / folder / path, CONFIG_ROOT / path]
+    candidates += [c.with_suffix(".yaml") for c in candidates if c.suffix != ".yaml"]
+    for candidate in candidates:
+        if candidate.is_file():
+            return candidate
+    raise ConfigError(f"{name}: no such configuration file (looked in the working directory "
+                      f"and under {CONFIG_ROOT / folder})")
+
+
+def _mapping(data: object, key: str) -> Mapping[str, Any]:
+    if not isinstance(data, Mapping):
+        raise ConfigError(f"{key}: expected a mapping, got {type(data).__name__}")
+    return data
+
+
+def _only(data: Mapping[str, Any], key: str, allowed: tuple[str, ...]) -> None:
+    for name in data:
+        if name not in allowed:
+            raise ConfigError(f"{key}.{name}: unknown key (allowed: {', '.join(sorted(allowed))})")
+
+
+def _number(value: object, key: str, low: float | None = None, high: float | None = None, *,
+            low_open: bool = False, high_open: bool = False) -> float:
+    number = evaluate_number(value, key)
+    if not math.isfinite(number):
+        raise ConfigError(f"{key}: must be finite, got {value!r}")
+    bad_low = low is not None and (number <= low if low_open else number < low)
+    bad_high = high is not None and (number >= high if high_open else number > high)
+    if bad_low or bad_high:
+        lo = "-inf" if low is None else f"{low:g}"
+        hi = "inf" if high is None else f"{high:g}"
+        interval = f"{'(' if low_open or low is None else '['}{lo}, {hi}" \
+                   f"{')' if high_open or high is None else ']'}"
+        raise ConfigError(f"{key}: must be in {interval}, got {value!r}")
+    return number
+
+
+def _choice(value: object, key: str, allowed: tuple[str, ...]) -> str:
+    if value not in allowed:
+        raise ConfigError(f"{key}: must be one of {', '.join(allowed)}, got {value!r}")
+    return str(value)
+
+
+def _flag(value: object, key: str) -> bool:
+    if not isinstance(value, bool):
+        raise ConfigError(f"{key}: must be true or false, got {value!r}")
+    return value
+
+
+@dataclass(frozen=True)
+class Actuation:
+    """How actions retune the absorbers (see :mod:`vivgym.envs.actuation`).
+
+    Attributes
+    ----------
+    shared : bool
+        One (frequency, damping) pair drives every absorber, instead of one pair each.
+    mode : {"setting", "increment"}
+        ``setting``: the action is the target setting, approached at most ``rate_limit`` per
+        decision; ``increment``: the action times ``rate_limit`` is added to the setting.
+    frequency_range : float
+        Relative range ``δ`` of each absorber's own frequency ``sqrt(k_p/α2p)`` about nominal:
+        ``k_p = k_p,nom (1 + δ s)²`` for a setting ``s ∈ [−1, 1]``; in ``(0, 0.9]``.
+    damping_min, damping_max : float
+        Range of ``c_p`` as multiples of the nominal ``c_p`` (``0 ≤ min < max``).
+    rate_limit : float
+        Largest change of a normalised setting per decision, in ``(0, 2]``.
+    """
+
+    shared: bool = False
+    mode: str = "setting"
+    frequency_range: float = 0.15
+    damping_min: float = 0.0
+    damping_max: float = 3.0
+    rate_limit: float = 0.25
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any], key: str) -> Actuation:
+        _only(data, key, tuple(cls.__dataclass_fields__))
+        d = asdict(cls())
+        d.update(data)
+        out = cls(
+            shared=_flag(d["shared"], f"{key}.shared"),
+            mode=_choice(d["mode"], f"{key}.mode", ("setting", "increment")),
+            frequency_range=_number(d["frequency_range"], f"{key}.frequency_range", 0.0, 0.9,
+                                    low_open=True),
+            damping_min=_number(d["damping_min"], f"{key}.damping_min", 0.0),
+            damping_max=_number(d["damping_max"], f"{key}.damping_max", 0.0, low_open=True),
+            rate_limit=_number(d["rate_limit"], f"{key}.rate_limit", 0.0, 2.0, low_open=True),
+        )
+        if out.damping_min >= out.damping_max:
+            raise ConfigError(f"{key}.damping_min: must be below damping_max "
+                              f"({out.damping_max:g}), got {out.damping_min:g}")
+        return out
+
+
+@dataclass(frozen=True)
+class Sensor:
+    """The sensor package.
+
+    Attributes
+    ----------
+    position : float
+        ``ξ`` of the displacement sensor, in ``(0, 1)``.
+    frequency_noise : float
+        Relative standard deviation of the measured shedding frequency (``≥ 0``).
+    frequency_range : float
+        Half-range of the frequency sensor, relative to the reference shedding frequency: the
+        observation is ``(ω_meas/ω_ref − 1)/frequency_range``, saturating at ``±1``.
+    """
+
+    position: float = 0.5
+    frequency_noise: float = 5e-4
+    frequency_range: float = 0.1
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any], key: str) -> Sensor:
+        _only(data, key, tuple(cls.__dataclass_fields__))
+        d = asdict(cls())
+        d.update(data)
+        return cls(
+            position=_number(d["position"], f"{key}.position", 0.0, 1.0, low_open=True,
+                             high_open=True),
+            frequency_noise=_number(d["frequency_noise"], f"{key}.frequency_noise", 0.0),
+            frequency_range=_number(d["frequency_range"], f"{key}.frequency_range", 0.0, 1.0,
+                                    low_open=True),
+        )
+
+
+@dataclass(frozen=True)
+class RewardWeights:
+    """Weights of the reward terms (``reward = −amplitude·a/a_ref − effort·mean(Δs²)``)."""
+
+    amplitude: float = 1.0
+    effort: float = 0.05
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any], key: str) -> RewardWeights:
+        _only(data, key, tuple(cls.__dataclass_fields__))
+        d = asdict(cls())
+        d.update(data)
+        return cls(amplitude=_number(d["amplitude"], f"{key}.amplitude", 0.0),
+                   effort=_number(d["effort"], f"{key}.effort", 0.0))
+
+
+@dataclass(frozen=True)
+class IntegratorSettings:
+    """Numerical settings of the two backends.
+
+    Attributes
+    ----------
+    rtol, atol : float
+        Tolerances of the slow flow's adaptive Rosenbrock method.
+    steps_per_period : int
+        Lawson steps per shedding period of the ROM (≥ 8).
+    precision : {"float64", "float32"}
+        Arithmetic of the ROM's vector environment.
+    """
+
+    rtol: float = 1e-6
+    atol: float = 1e-9
+    steps_per_period: int = 20
+    precision: str = "float64"
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any], key: str) -> IntegratorSettings:
+        _only(data, key, tuple(cls.__dataclass_fields__))
+        d = asdict(cls())
+        d.update(data)
+        spp = d["steps_per_period"]
+        if not isinstance(spp, int) or isinstance(spp, bool) or spp < 8:
+            raise ConfigError(f"{key}.steps_per_period: must be an integer >= 8, got {spp!r}")
+        return cls(rtol=_number(d["rtol"], f"{key}.rtol", 1e-13, 1e-2),
+                   atol=_number(d["atol"], f"{key}.atol", 1e-16, 1e-2),
+                   steps_per_period=spp,
+                   precision=_choice(d["precision"], f"{key}.precision",
+                                     ("float64", "float32")))
+
+
+_WIND_KEYS = tuple(WindScenario.__dataclass_fields__)
+
+
+def _wind(data: Mapping[str, Any], key: str) -> WindScenario:
+    _only(data, key, _WIND_KEYS)
+    values: dict[str, Any] = {}
+    for name, value in data.items():
+        if name == "kind":
+            values[name] = value
+        elif name in ("series_time", "series_speed"):
+            if not isinstance(value, list | tuple):
+                raise ConfigError(f"{key}.{name}: expected a list of numbers")
+            values[name] = tuple(evaluate_number(v, f"{key}.{name}[{i}]")
+                                 for i, v in enumerate(value))
+        else:
+            values[name] = evaluate_number(value, f"{key}.{name}")
+    try:
+        return WindScenario(**values)
+    except ConfigError as exc:
+        raise ConfigError(f"{key}{str(exc)[len('wind'):]}") from None
+
+
+_TOP_KEYS = ("parameters", "overrides", "detuning", "decision_interval", "warmup_time",
+             "episode_steps", "observation", "amplitude_scale", "amplitude_limit",
+             "lift_scales_with_speed", "sensor", "actuation", "reward", "wind", "integrator",
+             "description")
+
+
+@dataclass(frozen=True)
+class EnvConfig:
+    """Everything that defines a conductor environment.
+
+    Attributes
+    ----------
+    system : System
+        The conductor–absorber–wake parameter set (starred values as in the paper).
+    parameters : str
+        Where ``system`` came from (a file under ``configs/``), with ``overrides`` applied.
+    overrides : dict
+        Dotted parameter overrides applied to the set (``{"absorbers.gamma": 10}``).
+    detuning : float
+        ``σ0``: the reference shedding frequency is ``ω_ref = ω_y + ε² σ0`` (``ω_y``: the
+        nominal structure's frequency); the wind speed ``u`` scales it, ``ω̄_s = u ω_ref``.
+    decision_interval : float
+        Time ``T`` (nondimensional ``τ``) between decisions, ``> 0``.
+    warmup_time : float
+        Time the nominal system vibrates at the initial wind before the first decision
+        (``≥ 0``): episodes start from the vibration the fixed absorber lets develop.
+    episode_steps : int
+        Decisions per episode (the registered ``max_episode_steps``).
+    observation : {"sensor", "full"}
+        Sensor readings only, or with the slow state ``(a, q, Γ)`` and the true detuning.
+    amplitude_scale : float or "auto"
+        ``a_ref``, the physical sensor amplitude that normalises observations and rewards;
+        ``auto``: the nominal system's steady amplitude at the reference wind.
+    amplitude_limit : float
+        Physical limit, in multiples of ``a_ref``: the episode terminates when the sensor
+        amplitude exceeds it.
+    lift_scales_with_speed : bool
+        Scale the lift (``f_L``, hence the lift and stall terms) with ``u²``.
+    sensor, actuation, reward, integrator : dataclasses
+        See :class:`Sensor`, :class:`Actuation`, :class:`RewardWeights`,
+        :class:`IntegratorSettings`.
+    wind : WindScenario
+        The wind-speed process ``u(τ)`` (:mod:`vivgym.wind`).
+    description : str
+        Free text.
+    """
+
+    system: System
+    parameters: str = "paper/fig8"
+    overrides: dict[str, Any] = field(default_factory=dict)
+    detuning: float = 0.0
+    decision_interval: float = 50.0
+    warmup_time: float = 5000.0
+    episode_steps: int = 200
+    observation: str = "sensor"
+    amplitude_scale: float | str = "auto"
+    amplitude_limit: float = 10.0
+    lift_scales_with_speed: bool = False
+    sensor: Sensor = field(default_factory=Sensor)
+    actuation: Actuation = field(default_factory=Actuation)
+    reward: RewardWeights = field(default_factory=RewardWeights)
+    wind: WindScenario = field(default_factory=WindScenario)
+    integrator: IntegratorSettings = field(default_factory=IntegratorSettings)
+    description: str = ""
+
+    def to_dict(self) -> dict[str, Any]:
+        """The resolved configuration as plain YAML-ready data (``system`` as a file name)."""
+        out: dict[str, Any] = {}
+        for name in _TOP_KEYS:
+            value = getattr(self, name)
+            if isinstance(value, WindScenario):
+                value = {k: (list(v) if isinstance(v, tuple) else v)
+                         for k, v in asdict(value).items()}
+            elif hasattr(value, "__dataclass_fields__"):
+                value = asdict(value)
+            out[name] = copy.deepcopy(value)
+        return out
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any], *, key: str = "env") -> EnvConfig:
+        """Validate a configuration mapping (see the module docstring)."""
+        data = _mapping(data, key)
+        _only(data, key, _TOP_KEYS)
+        parameters = str(data.get("parameters", "paper/fig8"))
+        system = load_parameter_set(resolve_config_path(parameters, "paper")).system
+        overrides = dict(_mapping(data.get("overrides", {}) or {}, f"{key}.overrides"))
+        for path, value in overrides.items():
+            system = with_override(system, str(path), value, key=f"{key}.overrides.{path}")
+        if system.lift.model != "wake":
+            raise ConfigError(f"{key}.parameters: the environments need the wake-oscillator "
+                              f"lift (lift.model: wake), got {system.lift.model!r}")
+        if not system.absorbers:
+            raise ConfigError(f"{key}.parameters: the environments need at least one absorber")
+        steps = data.get("episode_steps", 200)
+        if not isinstance(steps, int) or isinstance(steps, bool) or steps < 1:
+            raise ConfigError(f"{key}.episode_steps: must be an integer >= 1, got {steps!r}")
+        scale = data.get("amplitude_scale", "auto")
+        if scale != "auto":
+            scale = _number(scale, f"{key}.amplitude_scale", 0.0, low_open=True)
+        return cls(
+            system=system,
+            parameters=parameters,
+            overrides=overrides,
+            detuning=_number(data.get("detuning", 0.0), f"{key}.detuning"),
+            decision_interval=_number(data.get("decision_interval", 50.0),
+                                      f"{key}.decision_interval", 0.0, low_open=True),
+            warmup_time=_number(data.get("warmup_time", 5000.0), f"{key}.warmup_time", 0.0),
+            episode_steps=steps,
+            observation=_choice(data.get("observation", "sensor"), f"{key}.observation",
+                                ("sensor", "full")),
+            amplitude_scale=scale,
+            amplitude_limit=_number(data.get("amplitude_limit", 10.0),
+                                    f"{key}.amplitude_limit", 1.0, low_open=True),
+            lift_scales_with_speed=_flag(data.get("lift_scales_with_speed", False),
+                                         f"{key}.lift_scales_with_speed"),
+            sensor=Sensor.from_dict(_mapping(data.get("sensor", {}), f"{key}.sensor"),
+                                    f"{key}.sensor"),
+            actuation=Actuation.from_dict(_mapping(data.get("actuation", {}),
+                                                   f"{key}.actuation"), f"{key}.actuation"),
+            reward=RewardWeights.from_dict(_mapping(data.get("reward", {}), f"{key}.reward"),
+                                           f"{key}.reward"),
+            wind=_wind(_mapping(data.get("wind", {}), f"{key}.wind"), f"{key}.wind"),
+            integrator=IntegratorSettings.from_dict(
+                _mapping(data.get("integrator", {}), f"{key}.integrator"), f"{key}.integrator"),
+            description=str(data.get("description", "")),
+        )
+
+
+def _merge(base: Mapping[str, Any], changes: Mapping[str, Any]) -> dict[str, Any]:
+    out = dict(base)
+    for name, value in changes.items():
+        if isinstance(value, Mapping) and isinstance(out.get(name), Mapping) \
+                and name != "overrides":
+            out[name] = _merge(out[name], value)
+        else:
+            out[name] = value
+    return out
+
+
+def load_env_config(config: str | Path | Mapping[str, Any] | EnvConfig | None = None,
+                    **changes: Any) -> EnvConfig:
+    """Build an :class:`EnvConfig` from a file, a mapping or nothing, plus keyword changes.
+
+    Parameters
+    ----------
+    config : str, Path, mapping, EnvConfig or None
+        A YAML file (a path, or a name under ``configs/envs/``), a mapping, an existing
+        config, or ``None`` for :data:`DEFAULT_CONFIG`.
+    **changes
+        Top-level keys merged over the file (nested mappings merge key by key).
+    """
+    if isinstance(config, EnvConfig):
+        if not changes:
+            return config
+        config = config.to_dict()
+    if config is None or isinstance(config, str | Path):
+        path = DEFAULT_CONFIG if config is None else resolve_config_path(config, "envs")
+        try:
+            data = yaml.safe_load(path.read_text()) or {}
+        except yaml.YAMLError as exc:
+            raise ConfigError(f"{path}: not valid YAML ({exc})") from None
+        try:
+            return EnvConfig.from_dict(_merge(_mapping(data, str(path)), changes))
+        except ConfigError as exc:
+            raise ConfigError(f"{path}: {exc}") from None
+    return EnvConfig.from_dict(_merge(_mapping(config, "env"), changes))

@@ -1,0 +1,299 @@
+"""Compiled kernels of the environments, built from the physics kernels.
+
+One ROM parameter vector per copy (layout :data:`vivgym.physics.rom.HEAD`) is the single
+description of the plant: the ROM integrates it, and the slow flow takes its coefficients from
+it (:func:`~vivgym.physics.slowflow.slow_vector_from_rom`) about the structural mode followed
+by branch (:func:`~vivgym.physics.slowflow.branch_frequency`).
+
+Every equation of a decision (actuator, absorber settings, flow, sensor, reward; see
+:mod:`vivgym.envs.actuation` and :mod:`vivgym.envs.spaces` for their statement) is written once
+here as a per-copy function; the batch functions loop over copies, serially (single
+environments) or over threads (vector environments), so both step identically. Scalars travel
+in one ``setup`` vector (indices ``S_*``) to keep calls cheap.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+from numpy.typing import NDArray
+
+from vivgym.physics.rom import HEAD, flow_damping
+from vivgym.physics.slow_integrator import advance_wake_frame
+from vivgym.physics.slowflow import SLOW_HEAD, branch_frequency, slow_vector_from_rom
+
+__all__ = [
+    "OK",
+    "SETUP_SIZE",
+    "absorber_settings",
+    "configure",
+    "move_settings",
+    "observe_sensors",
+    "score",
+    "settings_step",
+    "slow_decision",
+    "slow_decision_parallel",
+    "slow_settle",
+    "track_frequencies",
+]
+
+OK, UNDERFLOW, NOT_FINITE, NO_MODE = 0, 1, 2, 3
+"""Status codes of a copy after a kernel call."""
+
+# setup vector layout
+(S_RATE, S_INCREMENT, S_DELTA, S_CMIN, S_CMAX, S_SHARED, S_STRUCTURAL, S_STALL, S_LIFT,
+ S_LIFT_SCALES, S_OMEGA_REF, S_T, S_RTOL, S_ATOL, S_BRANCH, S_SENSOR_GAIN, S_AREF, S_LIMIT,
+ S_FRANGE, S_NOISE, S_W_AMPLITUDE, S_W_EFFORT) = range(22)
+SETUP_SIZE = 22
+
+
+@numba.njit(cache=True, inline="always")
+def _move(settings: NDArray, action: NDArray, change: NDArray, setup: NDArray, i: int) -> None:
+    """Actuator: rate-limited move of copy ``i``'s settings towards/along its action."""
+    r = setup[S_RATE]
+    for j in range(settings.shape[1]):
+        s = settings[i, j]
+        if setup[S_INCREMENT] > 0.0:
+            new = min(1.0, max(-1.0, s + r * action[i, j]))
+        else:
+            new = s + min(r, max(-r, action[i, j] - s))
+        change[i, j] = new - s
+        settings[i, j] = new
+
+
+@numba.njit(cache=True, inline="always")
+def _absorbers(settings: NDArray, k_nominal: NDArray, c_unit: NDArray, k: NDArray, c: NDArray,
+               setup: NDArray, i: int) -> None:
+    """Settings → ``k_p = k_nom (1 + δ s_f)²``, ``c_p = c_unit (c_min + (c_max − c_min)
+    (s_c + 1)/2)`` of copy ``i``."""
+    for p in range(k.shape[1]):
+        pair = 0 if setup[S_SHARED] > 0.0 else 2 * p
+        stretch = 1.0 + setup[S_DELTA] * settings[i, pair]
+        k[i, p] = k_nominal[p] * stretch * stretch
+        c[i, p] = c_unit[p] * (setup[S_CMIN] + (setup[S_CMAX] - setup[S_CMIN]) * 0.5
+                               * (settings[i, pair + 1] + 1.0))
+
+
+@numba.njit(cache=True, inline="always")
+def _flow(params: NDArray, base: NDArray, k: NDArray, c: NDArray, omega_s: float,
+          u: float, setup: NDArray, i: int) -> None:
+    """Copy ``i``'s ROM parameters: ``base`` with its absorbers and the flow at speed ``u``
+    (stall damping ``∝ scale/ω̄_s``, lift ``∝ scale``, ``scale = u²`` if lift scales)."""
+    scale = u * u if setup[S_LIFT_SCALES] > 0.0 else 1.0
+    for j in range(params.shape[1]):
+        params[i, j] = base[j]
+    params[i, 1] = flow_damping(setup[S_STRUCTURAL], setup[S_STALL] * scale, omega_s)
+    params[i, 4] = setup[S_LIFT] * scale
+    params[i, 5] = omega_s
+    for p in range(k.shape[1]):
+        params[i, HEAD + 5 * p + 2] = k[i, p]
+        params[i, HEAD + 5 * p + 4] = c[i, p]
+
+
+@numba.njit(cache=True, inline="always")
+def _sensors(amplitude: NDArray, settings: NDArray, wind: NDArray, noise: NDArray,
+             steps: NDArray, obs: NDArray, setup: NDArray, i: int) -> None:
+    """Sensor observation of copy ``i``: ``A/a_ref`` (≤ limit), measured frequency of the next
+    interval (in ``[−1, 1]``), settings."""
+    obs[i, 0] = min(setup[S_LIMIT], max(0.0, amplitude[i] / setup[S_AREF]))
+    n = steps[i]
+    measured = wind[i, n] * (1.0 + setup[S_NOISE] * noise[i, n])  # ω_meas/ω_ref
+    obs[i, 1] = min(1.0, max(-1.0, (measured - 1.0) / setup[S_FRANGE]))
+    for j in range(settings.shape[1]):
+        obs[i, 2 + j] = settings[i, j]
+
+
+@numba.njit(cache=True, inline="always")
+def _score(amplitude: NDArray, change: NDArray, status: NDArray, terms: NDArray,
+           reward: NDArray, terminated: NDArray, setup: NDArray, i: int) -> None:
+    """Reward terms of copy ``i``: ``−w_a A/a_ref`` (charged at the limit on failure or
+    overflow, which terminate) and ``−w_e mean(Δs²)``."""
+    relative = amplitude[i] / setup[S_AREF]
+    over = relative > setup[S_LIMIT] or status[i] != OK
+    if over:
+        relative = setup[S_LIMIT]
+    effort = 0.0
+    for j in range(change.shape[1]):
+        effort += change[i, j] * change[i, j]
+    terms[i, 0] = -setup[S_W_AMPLITUDE] * relative
+    terms[i, 1] = -setup[S_W_EFFORT] * effort / change.shape[1]
+    reward[i] = terms[i, 0] + terms[i, 1]
+    terminated[i] = over
+
+
+@numba.njit(cache=True, inline="always")
+def _advance_slow(z: NDArray, h: NDArray, params: NDArray, omega_y: NDArray, duration: float,
+                  status: NDArray, setup: NDArray, i: int) -> None:
+    """Slow flow of copy ``i`` over ``duration`` (state left at its last finite value)."""
+    w = branch_frequency(params[i], int(setup[S_BRANCH]), omega_y[i])
+    if not math.isfinite(w) or w <= 0.0:
+        status[i] = NO_MODE
+        return
+    omega_y[i] = w
+    coefficients = np.empty(SLOW_HEAD)
+    slow_vector_from_rom(params[i], w, 0.0, coefficients)
+    y = z[i].copy()
+    h_next = advance_wake_frame(y, coefficients, duration, setup[S_RTOL], setup[S_ATOL], h[i])
+    if h_next < 0.0:
+        status[i] = UNDERFLOW
+    elif not (math.isfinite(y[0]) and math.isfinite(y[1]) and math.isfinite(y[2])):
+        status[i] = NOT_FINITE
+    else:
+        status[i] = OK
+        z[i, 0], z[i, 1], z[i, 2] = y[0], y[1], y[2]
+        h[i] = h_next
+
+
+# --- batch entry points ------------------------------------------------------------------------
+
+
+@numba.njit(cache=True)
+def settings_step(settings: NDArray, action: NDArray, change: NDArray, k_nominal: NDArray,
+                  c_unit: NDArray, k: NDArray, c: NDArray, setup: NDArray) -> None:
+    """Move every copy's settings by its action and recompute ``k``, ``c``."""
+    for i in range(settings.shape[0]):
+        _move(settings, action, change, setup, i)
+        _absorbers(settings, k_nominal, c_unit, k, c, setup, i)
+
+
+@numba.njit(cache=True)
+def absorber_settings(settings: NDArray, k_nominal: NDArray, c_unit: NDArray, k: NDArray,
+                      c: NDArray, setup: NDArray) -> None:
+    """``k``, ``c`` (shape ``(B, n)``) of settings (shape ``(B, m)``)."""
+    for i in range(settings.shape[0]):
+        _absorbers(settings, k_nominal, c_unit, k, c, setup, i)
+
+
+@numba.njit(cache=True)
+def move_settings(settings: NDArray, action: NDArray, change: NDArray, setup: NDArray) -> None:
+    """The actuator's rate-limited move of every copy's settings, in place."""
+    for i in range(settings.shape[0]):
+        _move(settings, action, change, setup, i)
+
+
+@numba.njit(cache=True)
+def configure(params: NDArray, base: NDArray, settings: NDArray, k_nominal: NDArray,
+              c_unit: NDArray, k: NDArray, c: NDArray, wind: NDArray, steps: NDArray,
+              omega_s: NDArray, rows: NDArray, setup: NDArray) -> None:
+    """Absorbers and flow of copies ``rows`` from their settings and current wind."""
+    for i in rows:
+        _absorbers(settings, k_nominal, c_unit, k, c, setup, i)
+        u = wind[i, steps[i]]
+        omega_s[i] = u * setup[S_OMEGA_REF]
+        _flow(params, base, k, c, omega_s[i], u, setup, i)
+
+
+@numba.njit(cache=True)
+def observe_sensors(amplitude: NDArray, settings: NDArray, wind: NDArray, noise: NDArray,
+                    steps: NDArray, obs: NDArray, setup: NDArray) -> None:
+    """Sensor observations of every copy into ``obs`` (its first ``2 + m`` columns)."""
+    for i in range(amplitude.shape[0]):
+        _sensors(amplitude, settings, wind, noise, steps, obs, setup, i)
+
+
+@numba.njit(cache=True)
+def score(amplitude: NDArray, change: NDArray, status: NDArray, terms: NDArray,
+          reward: NDArray, terminated: NDArray, setup: NDArray) -> None:
+    """Reward terms, rewards and terminations of every copy."""
+    for i in range(amplitude.shape[0]):
+        _score(amplitude, change, status, terms, reward, terminated, setup, i)
+
+
+@numba.njit(cache=True)
+def slow_settle(z: NDArray, h: NDArray, params: NDArray, omega_y: NDArray, rows: NDArray,
+                duration: float, status: NDArray, setup: NDArray) -> None:
+    """Advance the slow state of copies ``rows`` by ``duration`` (warm-up)."""
+    for i in rows:
+        _advance_slow(z, h, params, omega_y, duration, status, setup, i)
+
+
+@numba.njit(cache=True)
+def track_frequencies(params: NDArray, branch: int, omega_y: NDArray) -> None:
+    """Update each copy's structural frequency on ``branch`` in place (``nan`` if lost)."""
+    for i in range(params.shape[0]):
+        omega_y[i] = branch_frequency(params[i], branch, omega_y[i])
+
+
+@numba.njit(cache=True, inline="always")
+def _slow_decision_one(settings: NDArray, action: NDArray, change: NDArray, k_nominal: NDArray,
+                       c_unit: NDArray, k: NDArray, c: NDArray, params: NDArray, base: NDArray,
+                       wind: NDArray, noise: NDArray, steps: NDArray, omega_s: NDArray,
+                       omega_y: NDArray, z: NDArray, h: NDArray, amplitude: NDArray,
+                       status: NDArray, terms: NDArray, reward: NDArray,
+                       terminated: NDArray, setup: NDArray, i: int) -> None:
+    _move(settings, action, change, setup, i)
+    _absorbers(settings, k_nominal, c_unit, k, c, setup, i)
+    u = wind[i, steps[i]]
+    omega_s[i] = u * setup[S_OMEGA_REF]
+    _flow(params, base, k, c, omega_s[i], u, setup, i)
+    _advance_slow(z, h, params, omega_y, setup[S_T], status, setup, i)
+    amplitude[i] = setup[S_SENSOR_GAIN] * 2.0 * math.hypot(z[i, 0], z[i, 1])
+    steps[i] += 1
+    _score(amplitude, change, status, terms, reward, terminated, setup, i)
+
+
+@numba.njit(cache=True)
+def slow_decision(settings: NDArray, action: NDArray, change: NDArray, k_nominal: NDArray,
+                  c_unit: NDArray, k: NDArray, c: NDArray, params: NDArray, base: NDArray,
+                  wind: NDArray, noise: NDArray, steps: NDArray, omega_s: NDArray,
+                  omega_y: NDArray, z: NDArray, h: NDArray, amplitude: NDArray,
+                  status: NDArray, terms: NDArray, reward: NDArray,
+                  terminated: NDArray, setup: NDArray) -> None:
+    """One whole decision of every copy on the slow flow: actuator, absorbers, flow,
+    integration over ``T``, reward (serial loop)."""
+    for i in range(z.shape[0]):
+        _slow_decision_one(settings, action, change, k_nominal, c_unit, k, c, params, base,
+                           wind, noise, steps, omega_s, omega_y, z, h, amplitude, status,
+                           terms, reward, terminated, setup, i)
+
+
+@numba.njit(cache=True, parallel=True)
+def slow_decision_parallel(settings: NDArray, action: NDArray, change: NDArray,
+                           k_nominal: NDArray, c_unit: NDArray, k: NDArray, c: NDArray,
+                           params: NDArray, base: NDArray, wind: NDArray, noise: NDArray,
+                           steps: NDArray, omega_s: NDArray, omega_y: NDArray, z: NDArray,
+                           h: NDArray, amplitude: NDArray, status: NDArray,
+                           terms: NDArray, reward: NDArray, terminated: NDArray,
+                           setup: NDArray) -> None:
+    """:func:`slow_decision` with the copies spread over threads."""
+    for i in numba.prange(z.shape[0]):
+        _slow_decision_one(settings, action, change, k_nominal, c_unit, k, c, params, base,
+                           wind, noise, steps, omega_s, omega_y, z, h, amplitude, status,
+                           terms, reward, terminated, setup, i)
+
+
+@numba.njit(cache=True)
+def action_fault(action: NDArray) -> int:
+    """0 if every entry is finite and in ``[−1, 1]`` (1e-6 slack for float32 round-off),
+    1 if one is not finite, 2 if one is out of range."""
+    flat = action.ravel()
+    for j in range(flat.shape[0]):
+        v = flat[j]
+        if not math.isfinite(v):
+            return 1
+        if abs(v) > 1.0 + 1e-6:
+            return 2
+    return 0
+
+
+@numba.njit(cache=True)
+def readings(amplitude: NDArray, omega_s: NDArray, omega_y: NDArray, terms: NDArray,
+             status: NDArray, i: int, out: NDArray) -> None:
+    """Copy ``i``'s ``(A, ω̄_s, ω_y, amplitude term, effort term, status)`` into ``out``."""
+    out[0] = amplitude[i]
+    out[1] = omega_s[i]
+    out[2] = omega_y[i]
+    out[3] = terms[i, 0]
+    out[4] = terms[i, 1]
+    out[5] = status[i]
+
+
+@numba.njit(cache=True)
+def wind_due(steps: NDArray, filled: NDArray) -> bool:
+    """Whether some copy needs more wind history before its next decision."""
+    for i in range(steps.shape[0]):  # noqa: SIM110 (a loop numba compiles)
+        if steps[i] + 1 >= filled[i]:
+            return True
+    return False
