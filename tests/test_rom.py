@@ -255,3 +255,16 @@ def test_absorbers_retune_between_calls_without_a_new_basis() -> None:
     assert not np.allclose(x_continued, LawsonBatch(params.vector).advance(x, 500)[0])
     with pytest.raises(ValueError, match="params: every parameter must be finite"):
         integrator.set_params(np.full_like(retuned.vector, np.nan))
+
+
+def test_expm_batch_matches_scipy() -> None:
+    """The BLAS-free matrix exponential of the Lawson propagators vs scipy.linalg.expm."""
+    import scipy.linalg
+
+    from vivgym.physics.integrators import expm_batch
+
+    rng = np.random.default_rng(0)
+    for scale in (0.01, 0.3, 3.0):
+        a = rng.standard_normal((10, 8, 8)) * scale
+        want = np.stack([scipy.linalg.expm(m) for m in a])
+        np.testing.assert_allclose(expm_batch(a), want, rtol=0, atol=1e-13 * np.abs(want).max())

@@ -13,7 +13,7 @@ from vivgym.physics.integrators import DEFAULT_STEPS_PER_PERIOD, LawsonBatch, in
 from vivgym.physics.rom import rom_parameters
 from vivgym.simulation import initial_state
 
-__all__ = ["BENCH_CONFIG", "bench_rom"]
+__all__ = ["BENCH_CONFIG", "bench_env", "bench_rom", "bench_slowflow"]
 
 BENCH_CONFIG = Path(__file__).resolve().parent.parent / "configs" / "paper" / "fig8.yaml"
 """The benchmark's parameter set: paper Fig. 8 with nonlinear absorbers (γ = k)."""
@@ -144,4 +144,88 @@ def bench_slowflow(*, span: float = 20000.0, frc_points: int = 2000, repeats: in
         "slow_flow_final_error": float(abs(a[-1] / a_ref[-1] - 1.0)),
         "frc_points": len(curve.a),
         "frc_seconds": t_frc,
+    }
+
+
+def _steps_per_second(env, actions: np.ndarray, seconds: float) -> float:
+    """Steps per second of a single env over pre-drawn ``actions`` (cycled), resetting at
+    episode ends; best of three windows of ``seconds / 3``."""
+    env.reset(seed=0)
+    for a in actions[:50]:  # warm-up (JIT, first-step checks)
+        _, _, terminated, truncated, _ = env.step(a)
+        if terminated or truncated:
+            env.reset()
+    best = 0.0
+    for _ in range(3):
+        count, start = 0, time.perf_counter()
+        while time.perf_counter() - start < seconds / 3:
+            for a in actions:
+                _, _, terminated, truncated, _ = env.step(a)
+                if terminated or truncated:
+                    env.reset()
+            count += len(actions)
+        best = max(best, count / (time.perf_counter() - start))
+    return best
+
+
+def _vector_steps_per_second(vec, actions: np.ndarray, seconds: float) -> float:
+    """Env-steps per second of a vector env (copies × steps), best of three windows."""
+    vec.reset(seed=0)
+    vec.step(actions[0])
+    best = 0.0
+    for _ in range(3):
+        count, start = 0, time.perf_counter()
+        while time.perf_counter() - start < seconds / 3 or count == 0:
+            for a in actions:
+                vec.step(a)
+                count += 1
+        best = max(best, count * vec.num_envs / (time.perf_counter() - start))
+    return best
+
+
+def bench_env(*, seconds: float = 6.0, copies: int = 1024, rom_copies: int = 256,
+              seed: int = 0) -> dict[str, float | int | str]:
+    """Throughput of the environments against CartPole-v1, all in one run.
+
+    CartPole-v1 and both single envs are made with ``gym.make`` (default wrappers) and driven
+    with pre-drawn uniform random actions; the vector envs are made with ``gym.make_vec(...,
+    vectorization_mode="vector_entry_point")``, with random actions for every copy (so every
+    copy is retuned every decision, the costly case for the integrators). Each figure is the
+    best of three windows.
+    """
+    import gymnasium as gym
+
+    import vivgym
+
+    rom_id, slow_id = vivgym.ENV_IDS
+    rng = np.random.default_rng(seed)
+    cartpole = gym.make("CartPole-v1")
+    cart_actions = rng.integers(0, 2, 2000)
+    cart = _steps_per_second(cartpole, cart_actions, seconds)
+    slow = gym.make(slow_id)
+    m = slow.action_space.shape[0]
+    actions = rng.uniform(-1.0, 1.0, (2000, m)).astype(np.float32)
+    slow_single = _steps_per_second(slow, actions, seconds)
+    rom = gym.make(rom_id)
+    rom_single = _steps_per_second(rom, actions[:200], seconds)
+    vector_actions = rng.uniform(-1.0, 1.0, (20, copies, m)).astype(np.float32)
+    slow_vec = gym.make_vec(slow_id, num_envs=copies, vectorization_mode="vector_entry_point")
+    slow_vector = _vector_steps_per_second(slow_vec, vector_actions, seconds)
+    rom_vec = gym.make_vec(rom_id, num_envs=rom_copies,
+                           vectorization_mode="vector_entry_point")
+    rom_vector = _vector_steps_per_second(rom_vec, vector_actions[:2, :rom_copies], seconds)
+    engine = rom.unwrapped.engine
+    periods = engine.config.decision_interval * engine.omega_ref / (2.0 * np.pi)
+    return {
+        "cartpole_steps_per_s": cart,
+        "slow_single_steps_per_s": slow_single,
+        "slow_single_vs_cartpole": slow_single / cart,
+        "rom_single_steps_per_s": rom_single,
+        "copies": copies,
+        "slow_vector_steps_per_s": slow_vector,
+        "rom_copies": rom_copies,
+        "rom_vector_steps_per_s": rom_vector,
+        "rom_vector_periods_per_s": rom_vector * periods,
+        "periods_per_decision": periods,
+        "rom_precision": engine.config.integrator.precision,
     }

@@ -1,11 +1,12 @@
-"""``vivgym bench rom|slowflow``: integrator throughput, measured in one run."""
+"""``vivgym bench rom|slowflow|env``: integrator and environment throughput, measured in one
+run."""
 
 from __future__ import annotations
 
 import argparse
 import json
 
-from vivgym.bench import bench_rom, bench_slowflow
+from vivgym.bench import bench_env, bench_rom, bench_slowflow
 
 __all__ = ["add_parser"]
 
@@ -13,6 +14,8 @@ __all__ = ["add_parser"]
 def _run(args: argparse.Namespace) -> int:
     if args.target == "slowflow":
         return _run_slowflow(args)
+    if args.target == "env":
+        return _run_env(args)
     result = bench_rom(repeats=args.repeats)
     if args.json:
         print(json.dumps(result, indent=2))
@@ -48,10 +51,32 @@ def _run_slowflow(args: argparse.Namespace) -> int:
     return 0
 
 
+def _run_env(args: argparse.Namespace) -> int:
+    print("timing CartPole-v1 and the environments (about 40 s)...", flush=True)
+    r = bench_env()
+    if args.json:
+        print(json.dumps(r, indent=2))
+        return 0
+    cart = r["cartpole_steps_per_s"]
+    print("Environment throughput (random actions; best of three windows; one run):")
+    print(f"  CartPole-v1 (gym.make)                 {cart:>12,.0f} steps/s   (yardstick)")
+    print(f"  ConductorVIVSlowFlow-v0 (gym.make)     {r['slow_single_steps_per_s']:>12,.0f} "
+          f"steps/s   {r['slow_single_vs_cartpole']:.2f}x CartPole (target >= 0.5x)")
+    print(f"  ConductorVIV-v0 (gym.make)             {r['rom_single_steps_per_s']:>12,.0f} "
+          f"steps/s")
+    print(f"  SlowFlow vector, {r['copies']} copies          "
+          f"{r['slow_vector_steps_per_s']:>12,.0f} env-steps/s (target >= 1,000,000)")
+    print(f"  ROM vector, {r['rom_copies']} copies ({r['rom_precision']})      "
+          f"{r['rom_vector_steps_per_s']:>12,.0f} env-steps/s = "
+          f"{r['rom_vector_periods_per_s']:,.0f} simulated periods/s "
+          f"({r['periods_per_decision']:.1f} per decision)")
+    return 0
+
+
 def add_parser(sub: argparse._SubParsersAction) -> None:
     """Register the ``bench`` subcommand."""
     parser = sub.add_parser("bench", help="benchmarks", description=__doc__)
-    parser.add_argument("target", choices=["rom", "slowflow"], help="what to benchmark")
+    parser.add_argument("target", choices=["rom", "slowflow", "env"], help="what to benchmark")
     parser.add_argument("--repeats", type=int, default=3, help="timed repeats (best kept)")
     parser.add_argument("--json", action="store_true", help="print JSON")
     parser.set_defaults(run=_run)

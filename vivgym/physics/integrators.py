@@ -24,7 +24,6 @@ from dataclasses import dataclass
 import numba
 import numpy as np
 import scipy.integrate
-import scipy.linalg
 from numpy.typing import ArrayLike, NDArray
 
 from vivgym.physics.rom import HEAD, cubic_terms, linear_matrix, rhs, state_size
@@ -32,6 +31,7 @@ from vivgym.physics.rom import HEAD, cubic_terms, linear_matrix, rhs, state_size
 __all__ = [
     "DEFAULT_STEPS_PER_PERIOD",
     "LawsonBatch",
+    "expm_batch",
     "integrate_reference",
     "step_size",
 ]
@@ -211,6 +211,58 @@ def _unchunk(a: NDArray, batch: int) -> NDArray:
     return a.reshape((-1, *a.shape[2:]))[:batch]
 
 
+@numba.njit(cache=True)
+def _matmul(a: NDArray, b: NDArray, out: NDArray) -> None:
+    d = a.shape[0]
+    for i in range(d):
+        for j in range(d):
+            acc = 0.0
+            for k in range(d):
+                acc += a[i, k] * b[k, j]
+            out[i, j] = acc
+
+
+@numba.njit(cache=True)
+def expm_batch(a: NDArray) -> NDArray:
+    """``exp(A)`` of each matrix of ``a`` (shape ``(B, d, d)``) by scaling and squaring with a
+    degree-18 Taylor polynomial after scaling to ``‖A‖₁ ≤ 1/2``.
+
+    The truncation error is below ``(1/2)^19/19! ≈ 1.6e-23`` relative before squaring, so the
+    result agrees with :func:`scipy.linalg.expm` to round-off (tested). Written in plain loops
+    so that no BLAS thread pool is woken: on few cores, OpenBLAS threads spinning beside
+    numba's slowed the ROM environment sixteen-fold.
+    """
+    batch, d = a.shape[0], a.shape[1]
+    out = np.empty_like(a)
+    term = np.empty((d, d))
+    work = np.empty((d, d))
+    for m in range(batch):
+        norm = 0.0
+        for j in range(d):
+            col = 0.0
+            for i in range(d):
+                col += abs(a[m, i, j])
+            norm = max(norm, col)
+        squarings = 0
+        while norm > 0.5:
+            norm *= 0.5
+            squarings += 1
+        scale = 0.5 ** squarings
+        # Horner: E = I + A(I + A/2(I + A/3(… )))
+        result = np.eye(d)
+        for n in range(18, 0, -1):
+            _matmul(a[m], result, work)
+            for i in range(d):
+                for j in range(d):
+                    term[i, j] = work[i, j] * scale / n + (1.0 if i == j else 0.0)
+            result[:, :] = term
+        for _ in range(squarings):
+            _matmul(result, result, work)
+            result[:, :] = work
+        out[m] = result
+    return out
+
+
 @dataclass
 class LawsonBatch:
     """A batch of ROM trajectories advanced by the Lawson-RK4 integrator.
@@ -269,7 +321,7 @@ class LawsonBatch:
                                 axis=1)
         dtype = np.dtype(self.precision)
         self._p = _chunk(params, width).astype(dtype)
-        self._e = _chunk(scipy.linalg.expm(half), width).astype(dtype)
+        self._e = _chunk(expm_batch(half), width).astype(dtype)
         self._h = _chunk(coefficients, width).astype(dtype)
 
     @property

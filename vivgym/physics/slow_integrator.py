@@ -331,3 +331,4 @@ def _rosenbrock_span(y: NDArray, k: NDArray, t_end: float, rtol: float, atol: fl
     # a step cut short to land on t_end says nothing about the step the state allows
     return min(count, capacity - 1), max(h_ctrl, proposal if err <= 1.0 else h_ctrl)
 
+
