@@ -283,3 +283,21 @@ def test_config_file_and_keyword_merge() -> None:
     assert cfg.wind.std == 0.05 and cfg.wind.kind == "ou"  # merged, not replaced
     assert cfg.to_dict()["wind"]["correlation_time"] == 2000.0
     assert load_env_config(cfg.to_dict()) == cfg
+
+
+def test_backends_agree_on_a_default_episode() -> None:
+    """Same seeded wind, nominal absorbers: episode-mean amplitude within 5 % (ROM truth)."""
+    from vivgym.envs.agreement import episode_mean_amplitude
+
+    rom = episode_mean_amplitude(ROM, {}, 0, "nominal")
+    slow = episode_mean_amplitude(SLOW, {}, 0, "nominal")
+    assert slow == pytest.approx(rom, rel=0.05)
+
+
+@pytest.mark.slow
+def test_backends_agree_within_five_percent_on_three_scenarios() -> None:
+    from vivgym.envs.agreement import SCENARIOS, backend_agreement
+
+    chosen = {k: SCENARIOS[k] for k in ("default (log-OU, 3 %)", "constant wind", "gust steps")}
+    for row in backend_agreement(chosen, policies=("nominal", "drift")):
+        assert abs(row["difference"]) < 0.05, row
