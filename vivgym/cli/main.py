@@ -1,4 +1,5 @@
-"""The ``vivgym`` command line: ``vivgym modes | simulate | frc | compare | figure | bench``."""
+"""The ``vivgym`` command line: ``vivgym modes | simulate | frc | compare | figure | bench |
+train | evaluate | main``."""
 
 from __future__ import annotations
 
@@ -13,15 +14,16 @@ __all__ = ["build_parser", "main"]
 
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser with one subcommand per module of :mod:`vivgym.cli`."""
-    from vivgym.cli import bench, compare, figure, frc, modes, simulate
+    from vivgym.cli import agents, bench, compare, figure, frc, modes, simulate
 
     parser = argparse.ArgumentParser(
         prog="vivgym",
         description="Conductor-absorber-wake model: linear modes, ROM simulation, "
-                    "frequency-response curves, benchmarks.")
+                    "frequency-response curves, benchmarks; RL agents and baselines.")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     for module in (modes, simulate, frc, compare, figure, bench):
         module.add_parser(sub)
+    agents.add_parsers(sub)
     return parser
 
 
@@ -29,6 +31,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``vivgym`` console script; returns the exit status."""
     parser = build_parser()
     args = parser.parse_args(argv)
+    args.argv = ["vivgym", *(sys.argv[1:] if argv is None else list(argv))]
     try:
         return int(args.run(args) or 0)
     except ConfigError as exc:

@@ -97,8 +97,9 @@ class _ConductorEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self._history.append(engine.amplitude[0] / engine.amplitude_scale)
         if self.render_mode == "human":
             self.render()
-        return (observe(engine)[0], engine.reward[0].item(), bool(engine.terminated[0]), False,
-                step_info(engine, 0, True))
+        truncated = bool(engine.steps[0] >= self.config.episode_steps)
+        return (observe(engine)[0], engine.reward[0].item(), bool(engine.terminated[0]),
+                truncated, step_info(engine, 0, True))
 
     def render(self) -> NDArray[np.uint8] | None:
         if self.render_mode is None:
@@ -163,7 +164,8 @@ _DOC = """{title}
     Wind history, sensor noise and phase are drawn from ``np_random`` at reset.
 
     ## Episode End
-    Truncation after ``max_episode_steps`` (registered: ``episode_steps``, default 200).
+    Truncation after ``episode_steps`` decisions (default 200, the registered
+    ``max_episode_steps``; a shorter ``max_episode_steps`` given to ``gym.make`` also applies).
     Termination when the sensor amplitude exceeds ``amplitude_limit`` × ``a_ref`` (default
     10, the model's physical limit), or when the integration fails (``info["failure"]``; the
     state is kept finite and the amplitude term is charged at the limit).

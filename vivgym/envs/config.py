@@ -407,12 +407,24 @@ def load_env_config(config: str | Path | Mapping[str, Any] | EnvConfig | None = 
         config = config.to_dict()
     if config is None or isinstance(config, str | Path):
         path = DEFAULT_CONFIG if config is None else resolve_config_path(config, "envs")
+        data = _read_env_file(path)
         try:
-            data = yaml.safe_load(path.read_text()) or {}
-        except yaml.YAMLError as exc:
-            raise ConfigError(f"{path}: not valid YAML ({exc})") from None
-        try:
-            return EnvConfig.from_dict(_merge(_mapping(data, str(path)), changes))
+            return EnvConfig.from_dict(_merge(data, changes))
         except ConfigError as exc:
             raise ConfigError(f"{path}: {exc}") from None
     return EnvConfig.from_dict(_merge(_mapping(config, "env"), changes))
+
+
+def _read_env_file(path: Path, seen: tuple[Path, ...] = ()) -> dict[str, Any]:
+    """A file's mapping, with ``extends: NAME`` resolved (the named file's keys, merged
+    under this file's)."""
+    if path in seen:
+        raise ConfigError(f"{path}: extends: circular ({' -> '.join(map(str, seen))})")
+    try:
+        data = dict(_mapping(yaml.safe_load(path.read_text()) or {}, str(path)))
+    except yaml.YAMLError as exc:
+        raise ConfigError(f"{path}: not valid YAML ({exc})") from None
+    base = data.pop("extends", None)
+    if base is None:
+        return data
+    return _merge(_read_env_file(resolve_config_path(str(base), "envs"), (*seen, path)), data)

@@ -92,8 +92,10 @@ class _ConductorVectorEnv(VectorEnv):
             a[resetting] = self.engine.settings[resetting]  # ignored: these copies reset
         self.engine.step(a, self._rngs, ~self._done)
         terms, reward, terminated = rewards(self.engine)
-        truncated = (np.zeros(self.num_envs, dtype=bool) if self.max_episode_steps is None
-                     else self.engine.steps >= self.max_episode_steps)
+        limit = self.config.episode_steps
+        if self.max_episode_steps is not None:
+            limit = min(limit, self.max_episode_steps)
+        truncated = self.engine.steps >= limit
         if len(resetting):
             self.engine.reset(resetting, self._rngs)
             reward[resetting] = 0.0
@@ -125,8 +127,9 @@ class _ConductorVectorEnv(VectorEnv):
 _VECTOR_DOC = """{kind} of ``num_envs`` copies of :class:`{single}` in one batched engine.
 
     Same spaces (batched), configuration keywords and physics as the single environment
-    (whose docstring documents them); ``max_episode_steps`` truncates (the registration passes
-    its value). Seeding and autoreset: :mod:`vivgym.envs.vector`. ``info`` holds arrays
+    (whose docstring documents them); episodes truncate after ``episode_steps`` decisions, or
+    after ``max_episode_steps`` if that is shorter (the registration passes its value).
+    Seeding and autoreset: :mod:`vivgym.envs.vector`. ``info`` holds arrays
     (with Gymnasium's ``_key`` masks): ``amplitude``, ``wind_speed``, ``shedding_frequency``,
     ``structure_frequency``, ``detuning``, ``stiffness``, ``damping``, ``reward_terms``.
     """

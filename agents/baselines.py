@@ -1,0 +1,271 @@
+"""Baseline policies with the stable-baselines3 ``predict`` interface.
+
+Every policy answers ``predict(obs, state=None, episode_start=None, deterministic=True)`` with
+``(action, state)``, so one evaluator serves baselines and trained agents. Baselines that use
+the model (``bind``) read the environment's plant (:class:`vivgym.envs.engine.Engine`) — the
+privileged information a model-based reference is allowed.
+
+- :class:`FixedPolicy` — a constant target setting: *fixed nominal* (the absorbers as designed)
+  or *best fixed* (:func:`best_fixed_setting`);
+- :class:`OracleAdaptive` — at each decision, among the settings the actuator can reach, the
+  one whose slow flow, started from the current state at the measured shedding frequency,
+  settles to the smallest cable amplitude (so the branch the hysteretic system would really
+  reach decides, not the smallest steady state that exists);
+- :class:`RandomPolicy` — uniform random actions.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+import scipy.optimize
+from numpy.typing import NDArray
+
+from vivgym.envs import kernels
+from vivgym.envs.engine import Engine
+
+__all__ = [
+    "FixedPolicy",
+    "OracleAdaptive",
+    "RandomPolicy",
+    "best_fixed_setting",
+    "fixed_setting_cost",
+    "grid_check",
+]
+
+
+class _Policy:
+    name = ""
+    needs_engine = False
+
+    def bind(self, engine: Engine) -> None:
+        """Give a model-based policy the plant it acts on (no-op for the others)."""
+
+    def predict(self, observation: NDArray, state: Any = None, episode_start: Any = None,
+                deterministic: bool = True) -> tuple[NDArray, Any]:
+        raise NotImplementedError
+
+
+@dataclass
+class FixedPolicy(_Policy):
+    """Always the same target ``setting`` (action coordinates, in ``[−1, 1]``)."""
+
+    setting: NDArray
+    name: str = "fixed"
+
+    def predict(self, observation: NDArray, state: Any = None, episode_start: Any = None,
+                deterministic: bool = True) -> tuple[NDArray, Any]:
+        obs = np.asarray(observation)
+        action = np.asarray(self.setting, dtype=np.float32)
+        if obs.ndim == 2:
+            action = np.tile(action, (len(obs), 1))
+        return action, state
+
+
+@dataclass
+class RandomPolicy(_Policy):
+    """Uniform random actions from a seeded generator."""
+
+    size: int
+    seed: int = 0
+    name: str = "random"
+    rng: np.random.Generator = field(init=False)
+
+    def __post_init__(self) -> None:
+        self.rng = np.random.default_rng(self.seed)
+
+    def predict(self, observation: NDArray, state: Any = None, episode_start: Any = None,
+                deterministic: bool = True) -> tuple[NDArray, Any]:
+        obs = np.asarray(observation)
+        shape = (len(obs), self.size) if obs.ndim == 2 else (self.size,)
+        return self.rng.uniform(-1.0, 1.0, shape).astype(np.float32), state
+
+
+@dataclass
+class OracleAdaptive(_Policy):
+    """Model-based adaptive reference (module docstring).
+
+    At each decision every candidate target on a grid over the whole setting range is judged by
+    simulating the slow flow from the current state at the measured shedding frequency along
+    the path the actuator would take to it (``rate_limit`` per decision, integrated decision
+    by decision), then for ``horizon`` more; the target whose settled cable amplitude is
+    smallest wins (near-ties: the nearest, see ``tolerance``). "Smallest" is the time-mean
+    of the amplitude over path and window (sampled at each path decision and at ``samples``
+    points of the window), so that a slow transient counts against a setting. The action is
+    that target; the actuator's rate limit applies as for any policy. Candidates move every
+    absorber alike.
+
+    Parameters
+    ----------
+    horizon : float
+        Settling time ``τ`` after the path (default 40 decisions of ``T = 50``).
+    frequency_points, damping_points : int
+        Candidate grid: frequency settings × damping settings over ``[−1, 1]``.
+    samples : int
+        Amplitude samples over the settling window.
+    tolerance, floor : float
+        Candidates whose mean amplitude (over ``a_ref``) is within ``tolerance`` of the best,
+        or below ``floor``, count as equally good; the nearest to the current settings wins.
+    """
+
+    horizon: float = 2000.0
+    frequency_points: int = 17
+    damping_points: int = 3
+    tolerance: float = 0.05
+    floor: float = 0.005
+    samples: int = 8
+    name: str = "oracle adaptive"
+    needs_engine = True
+    engine: Engine | None = field(default=None, repr=False)
+
+    def bind(self, engine: Engine) -> None:
+        if engine.batch != 1:
+            raise ValueError("OracleAdaptive: bind a single environment's engine")
+        self.engine = engine
+        m = engine.mapping.action_size
+        grid = []
+        for f, c in itertools.product(np.linspace(-1.0, 1.0, self.frequency_points),
+                                      np.linspace(-1.0, 1.0, self.damping_points)):
+            row = np.empty(m)
+            row[0::2], row[1::2] = f, c
+            grid.append(row)
+        self.targets = np.array(grid)
+        n = len(grid)
+        self._params = np.tile(engine.base, (n, 1))
+        self._k = np.empty((n, engine.n_absorbers))
+        self._c = np.empty_like(self._k)
+
+    def predict(self, observation: NDArray, state: Any = None, episode_start: Any = None,
+                deterministic: bool = True) -> tuple[NDArray, Any]:
+        if self.engine is None:
+            raise RuntimeError("OracleAdaptive: call bind(env.unwrapped.engine) first")
+        e = self.engine
+        targets = self.targets
+        n = len(targets)
+        rows = np.arange(n)
+        u = e.measured_frequency()[0] / e.omega_ref
+        wind = np.full((n, 1), u)
+        steps = np.zeros(n, dtype=np.int64)
+        omega_s = np.empty(n)
+        a, q, gamma = e.slow_state()
+        u0 = 0.5 * a[0] * complex(math.cos(-gamma[0]), math.sin(-gamma[0]))
+        z = np.tile([u0.real, u0.imag, 0.5 * q[0]], (n, 1))
+        h = np.full(n, 1.0)
+        omega_y = np.full(n, e.omega_y[0] if math.isfinite(e.omega_y[0]) else e.omega_nominal)
+        status = np.zeros(n, dtype=np.int64)
+        settings = np.tile(e.settings[0], (n, 1))
+        change = np.empty_like(settings)
+        r = e.config.actuation.rate_limit
+        moves = int(np.ceil(np.max(np.abs(targets - settings)) / r - 1e-12))
+        T = e.config.decision_interval
+        cost = np.zeros(n)  # ∫ amplitude dτ along the path and the settling window
+        for _ in range(moves):  # the actuator's path, one decision at a time
+            kernels.move_settings(settings, targets, change, e.setup)
+            kernels.configure(self._params, e.base, settings, e.mapping.k_nominal,
+                              e.mapping.c_unit, self._k, self._c, wind, steps, omega_s, rows,
+                              e.setup)
+            kernels.slow_settle(z, h, self._params, omega_y, rows, T, status, e.setup)
+            cost += T * np.hypot(z[:, 0], z[:, 1])
+        kernels.configure(self._params, e.base, targets, e.mapping.k_nominal, e.mapping.c_unit,
+                          self._k, self._c, wind, steps, omega_s, rows, e.setup)
+        chunk = self.horizon / self.samples
+        for _ in range(self.samples):
+            kernels.slow_settle(z, h, self._params, omega_y, rows, chunk, status, e.setup)
+            cost += chunk * np.hypot(z[:, 0], z[:, 1])
+        scale = 2.0 * e.sensor_gain / e.amplitude_scale
+        settled = scale * np.hypot(z[:, 0], z[:, 1])
+        mean = scale * cost / (moves * T + self.horizon)
+        mean[status != kernels.OK] = np.inf
+        # Equivalent candidates (within `tolerance` of the best, or all below `floor`): keep
+        # the one nearest to the current settings, so that measurement noise does not make
+        # the actuator chase differences nobody could measure.
+        score = np.maximum(mean, self.floor)
+        equivalent = score <= (1.0 + self.tolerance) * score.min()
+        distance = np.sum((targets - e.settings[0]) ** 2, axis=1)
+        best = int(np.flatnonzero(equivalent)[np.argmin(distance[equivalent])])
+        self.last_choice = {"target": targets[best], "settled": settled[best],
+                            "mean": mean[best]}
+        return targets[best].astype(np.float32), state
+
+
+def fixed_setting_cost(env_id: str, setting: NDArray, *, seeds: NDArray,
+                       env_kwargs: dict[str, Any] | None = None) -> float:
+    """Expected cost of a fixed target setting: the mean over the seeded episodes of the
+    episode-mean sensor amplitude over ``a_ref`` (common random numbers: the same seeds for
+    every setting), on a vector environment."""
+    import gymnasium as gym
+
+    vec = gym.make_vec(env_id, num_envs=len(seeds), vectorization_mode="vector_entry_point",
+                       **(env_kwargs or {}))
+    vec.reset(seed=[int(s) for s in seeds])
+    action = np.tile(np.asarray(setting, dtype=np.float32), (len(seeds), 1))
+    steps = vec.unwrapped.engine.config.episode_steps
+    total = np.zeros(len(seeds))
+    for _ in range(steps):
+        *_, info = vec.step(action)
+        total += info["amplitude"]
+    vec.close()
+    return float(np.mean(total / steps) / vec.unwrapped.engine.amplitude_scale)
+
+
+def best_fixed_setting(env_id: str, *, seeds: NDArray, env_kwargs: dict[str, Any] | None = None,
+                       grid: int = 9, budget: int = 120) -> dict[str, Any]:
+    """The fixed setting of least expected cost, on the slow flow.
+
+    Optimiser: a grid over the shared settings (``grid`` frequency × 5 damping values, every
+    absorber alike), then Nelder–Mead over the full per-absorber setting from the grid's best
+    point, with at most ``budget`` cost evaluations; settings are kept inside ``[−1, 1]`` by
+    the ``clip`` of the candidate (the cost of a clipped point is that of its clip).
+    """
+    import gymnasium as gym
+
+    probe = gym.make(env_id, **(env_kwargs or {})).unwrapped
+    m = probe.action_space.shape[0]
+    evaluations: list[tuple[NDArray, float]] = []
+
+    def cost(x: NDArray) -> float:
+        s = np.clip(np.asarray(x, dtype=float), -1.0, 1.0)
+        value = fixed_setting_cost(env_id, s, seeds=seeds, env_kwargs=env_kwargs)
+        evaluations.append((s, value))
+        return value
+
+    best_s, best_v = None, np.inf
+    for f, c in itertools.product(np.linspace(-1, 1, grid), np.linspace(-1, 1, 5)):
+        s = np.empty(m)
+        s[0::2], s[1::2] = f, c
+        v = cost(s)
+        if v < best_v:
+            best_s, best_v = s, v
+    remaining = max(budget - len(evaluations), 0)
+    if remaining:
+        simplex = [best_s] + [np.clip(best_s + 0.25 * np.eye(m)[i] * (1 if best_s[i] <= 0.75
+                                                                     else -1), -1, 1)
+                              for i in range(m)]
+        scipy.optimize.minimize(cost, best_s, method="Nelder-Mead",
+                                options={"maxfev": remaining, "initial_simplex": simplex,
+                                         "xatol": 1e-3, "fatol": 1e-5})
+    setting, value = min(evaluations, key=lambda sv: sv[1])
+    return {"setting": setting, "cost": value, "evaluations": len(evaluations),
+            "optimiser": f"grid {grid}x5 (shared) + Nelder-Mead (per absorber), "
+                         f"budget {budget} evaluations"}
+
+
+def grid_check(env_id: str, best: NDArray, *, seeds: NDArray,
+               env_kwargs: dict[str, Any] | None = None, points: int = 11
+               ) -> dict[str, Any]:
+    """Is ``best`` really best? A shared-setting grid (``points`` frequency × ``points``
+    damping values) on the same episodes; returns the grid's best and its cost ratio."""
+    best_cost = fixed_setting_cost(env_id, best, seeds=seeds, env_kwargs=env_kwargs)
+    m = len(best)
+    rows = []
+    for f, c in itertools.product(np.linspace(-1, 1, points), np.linspace(-1, 1, points)):
+        s = np.empty(m)
+        s[0::2], s[1::2] = f, c
+        rows.append((s, fixed_setting_cost(env_id, s, seeds=seeds, env_kwargs=env_kwargs)))
+    grid_s, grid_v = min(rows, key=lambda sv: sv[1])
+    return {"best_cost": best_cost, "grid_setting": grid_s, "grid_cost": grid_v,
+            "grid_points": len(rows), "improvement": 1.0 - grid_v / best_cost}

@@ -1,0 +1,121 @@
+"""Agents, baselines, evaluator and report: smoke runs through the real commands."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from agents.baselines import FixedPolicy, OracleAdaptive, RandomPolicy, fixed_setting_cost
+from agents.evaluate import evaluate_policy, interval
+from agents.report import targets, write_report
+from agents.train import load_agent, load_train_spec
+from vivgym.cli.main import main
+from vivgym.errors import ConfigError
+
+SLOW, ROM = "vivgym/ConductorVIVSlowFlow-v0", "vivgym/ConductorVIV-v0"
+QUICK_ENV = {"config": "adaptive", "episode_steps": 8, "warmup_time": 1000.0}
+
+
+def small_config(tmp_path: Path, algo: str) -> Path:
+    block = {"n_envs": 2, "n_timesteps": 256, "env_kwargs": QUICK_ENV, "eval_freq": 128,
+             "eval_episodes": 1, "checkpoint_freq": 128,
+             "policy_kwargs": {"net_arch": [16, 16]}}
+    if algo == "ppo":
+        block.update({"n_steps": 64, "batch_size": 64, "n_epochs": 2})
+    else:
+        block.update({"learning_starts": 32, "batch_size": 32, "buffer_size": 1000})
+    path = tmp_path / f"{algo}.yaml"
+    path.write_text(yaml.safe_dump({"algo": algo, SLOW: block}))
+    return path
+
+
+@pytest.mark.parametrize("algo", ["ppo", "sac"])
+def test_train_command_saves_model_config_and_resumes(tmp_path: Path, algo: str) -> None:
+    config = small_config(tmp_path, algo)
+    run = tmp_path / "run"
+    assert main(["train", str(config), "--run-dir", str(run), "--no-progress"]) == 0
+    for name in ("model.zip", "vecnormalize.pkl", "config.yaml", "args.json", "command.txt",
+                 "training.json"):
+        assert (run / name).exists(), name
+    saved = yaml.safe_load((run / "config.yaml").read_text())
+    assert saved["env_id"] == SLOW and saved["env_config"]["actuation"]["frequency_range"] == 0.08
+    assert "vivgym train" in (run / "command.txt").read_text()
+    assert any((run / "tb").iterdir())
+    assert (run / "eval" / "evaluations.npz").exists()
+    checkpoints = sorted((run / "checkpoints").glob(f"{algo}_*_steps.zip"))
+    assert checkpoints
+    # save/load round trip: the loaded agent acts like the trained model
+    agent = load_agent(run)
+    obs = np.zeros(6, dtype=np.float32)
+    a1, _ = agent.predict(obs)
+    a2, _ = load_agent(run).predict(obs)
+    np.testing.assert_array_equal(a1, a2)
+    assert a1.shape == (4,) and np.all(np.abs(a1) <= 1.0)
+    # resume from a checkpoint up to 512 steps in total
+    resumed = tmp_path / "resumed"
+    assert main(["train", str(config), "--run-dir", str(resumed), "--no-progress",
+                 "--resume", str(checkpoints[0]), "--timesteps", "512"]) == 0
+    assert json.loads((resumed / "training.json").read_text())["timesteps"] >= 512
+
+
+def test_bad_agent_config_is_an_error_naming_the_key(tmp_path: Path) -> None:
+    path = tmp_path / "bad.yaml"
+    path.write_text(yaml.safe_dump({"algo": "ppo", SLOW: {"n_stepz": 64}}))
+    with pytest.raises(ConfigError, match="n_stepz: unknown key"):
+        load_train_spec(path)
+    path.write_text(yaml.safe_dump({"algo": "ppo", SLOW: {"env_kwargs": {"windy": 1}}}))
+    with pytest.raises(ConfigError, match="windy: unknown key"):
+        load_train_spec(path)
+
+
+def test_evaluator_and_report_on_the_baselines(tmp_path: Path) -> None:
+    seeds = [1, 2]
+    policies = [FixedPolicy(np.array([-1.0, 1.0, -1.0, 1.0]), name="best fixed"),
+                OracleAdaptive(horizon=500.0, frequency_points=5, damping_points=2),
+                RandomPolicy(4, seed=0)]
+    results = {env_id: [evaluate_policy(p, env_id, seeds, env_kwargs=QUICK_ENV)
+                        for p in policies] for env_id in (SLOW, ROM)}
+    first = results[SLOW][0]
+    assert [e.seed for e in first.episodes] == seeds
+    assert len(first.episodes[0].amplitude) == 8
+    # the fixed policy moves at the rate limit (0.25 per decision) and then holds
+    s = first.episodes[0].settings[:, 0]
+    np.testing.assert_allclose(s[:4], [-0.25, -0.5, -0.75, -1.0])
+    # effort: frequency settings move 0.25 four times; the damping settings start at the
+    # top of their 0..1x range (nominal) and stay
+    assert first.episodes[0].effort == pytest.approx(2 * 4 * 0.25 ** 2, rel=1e-9)
+    report = write_report(tmp_path, results, scenario="adaptive", context={"note": "test"})
+    text = report.read_text()
+    assert "| best fixed |" in text and "oracle adaptive" in text
+    data = json.loads((tmp_path / "report.json").read_text())
+    assert set(data["results"]) == {SLOW, ROM}
+    assert (tmp_path / "episodes.png").stat().st_size > 10_000
+    assert data["targets"][0]["check"].startswith("oracle adaptive lowers")
+
+
+def test_fixed_cost_equals_the_evaluated_episode_mean() -> None:
+    """Two routes to one number: the vector-env cost of a fixed setting and the evaluator."""
+    setting = np.array([0.5, 0.0, 0.5, 0.0])
+    cost = fixed_setting_cost(SLOW, setting, seeds=np.array([3, 4]), env_kwargs=QUICK_ENV)
+    result = evaluate_policy(FixedPolicy(setting), SLOW, [3, 4], env_kwargs=QUICK_ENV)
+    assert cost == pytest.approx(np.mean([e.mean_amplitude for e in result.episodes]),
+                                 rel=1e-12)
+
+
+def test_interval_and_targets_arithmetic() -> None:
+    mean, _, hi = interval(np.array([1.0, 2.0, 3.0]))
+    assert mean == 2.0 and hi - mean == pytest.approx(4.302653 / np.sqrt(3), rel=1e-6)
+    rows = {SLOW: [{"policy": "best fixed", "mean_amplitude": 0.2},
+                   {"policy": "oracle adaptive", "mean_amplitude": 0.1},
+                   {"policy": "PPO", "mean_amplitude": 0.125}],
+            ROM: [{"policy": "best fixed", "mean_amplitude": 0.2},
+                  {"policy": "PPO", "mean_amplitude": 0.21}]}
+    checks = {c["check"][:20]: c for c in targets(rows)}
+    assert checks["oracle adaptive lowe"]["met"] and checks["oracle adaptive lowe"]["value"] \
+        == "50.0 %"
+    assert checks["PPO closes >= 70 % o"]["value"] == "75.0 %"
+    assert not checks["PPO (trained on the "]["met"]

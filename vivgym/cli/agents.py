@@ -1,0 +1,126 @@
+"""``vivgym train | evaluate | main``: SB3 agents, baselines and the fixed-vs-adaptive report.
+
+The code lives in the top-level ``agents`` package (``agents/``) of the repository.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+__all__ = ["add_parsers"]
+
+
+def _train(args: argparse.Namespace) -> int:
+    from agents.train import load_train_spec, train
+
+    overrides = {}
+    if args.timesteps is not None:
+        overrides["n_timesteps"] = args.timesteps
+    spec = load_train_spec(args.config, args.env, **overrides)
+    run_dir = Path(args.run_dir or f"results/{spec.algo}-{spec.env_id.split('/')[-1]}"
+                                  f"-seed{args.seed}")
+    print(f"training {spec.algo.upper()} on {spec.env_id} for {spec.n_timesteps} steps "
+          f"({spec.n_envs} envs) into {run_dir}", flush=True)
+    model = train(spec, run_dir, seed=args.seed, resume=args.resume,
+                  progress=not args.no_progress, argv=args.argv)
+    print(f"saved {model} (normalisation, config, logs beside it)")
+    return 0
+
+
+def _evaluate(args: argparse.Namespace) -> int:
+    import gymnasium as gym
+    import numpy as np
+
+    import vivgym
+    from agents.baselines import FixedPolicy, OracleAdaptive, RandomPolicy, best_fixed_setting
+    from agents.evaluate import evaluate_policy
+    from agents.report import write_report
+    from agents.train import load_agent
+
+    env_kwargs = {"config": args.scenario}
+    slow_id, rom_id = vivgym.ENV_IDS[1], vivgym.ENV_IDS[0]
+    probe = gym.make(slow_id, **env_kwargs).unwrapped
+    policies = []
+    names = [n.strip() for n in args.baselines.split(",") if n.strip()]
+    for name in names:
+        if name == "nominal":
+            policies.append(FixedPolicy(probe.engine.nominal_settings, name="fixed nominal"))
+        elif name == "best-fixed":
+            if args.best_fixed:
+                setting = np.array(json.loads(Path(args.best_fixed).read_text())["setting"])
+            else:
+                print("optimising the best fixed setting on the slow flow...", flush=True)
+                setting = best_fixed_setting(slow_id, seeds=np.arange(5000, 5016),
+                                             env_kwargs=env_kwargs)["setting"]
+            policies.append(FixedPolicy(setting, name="best fixed"))
+        elif name == "oracle":
+            policies.append(OracleAdaptive())
+        elif name == "random":
+            policies.append(RandomPolicy(probe.action_space.shape[0], seed=0))
+        else:
+            raise ValueError(f"--baselines: unknown baseline {name!r} (allowed: nominal, "
+                             "best-fixed, oracle, random)")
+    policies += [load_agent(run) for run in args.agent]
+    if not policies:
+        raise ValueError("nothing to evaluate: give --baselines and/or --agent")
+    backends = {"slowflow": [slow_id], "rom": [rom_id], "both": [slow_id, rom_id]}[args.backend]
+    seeds = list(range(args.seed, args.seed + args.episodes))
+    results = {}
+    for env_id in backends:
+        print(f"evaluating {len(policies)} policies on {env_id} ({len(seeds)} episodes)",
+              flush=True)
+        results[env_id] = [evaluate_policy(p, env_id, seeds, env_kwargs=env_kwargs)
+                           for p in policies]
+    report = write_report(args.out, results, scenario=args.scenario,
+                          context={"episode seeds": f"{seeds[0]}–{seeds[-1]}",
+                                   "agents": [str(a) for a in args.agent]})
+    print(report.read_text())
+    return 0
+
+
+def _main(args: argparse.Namespace) -> int:
+    from agents.main_job import run_main
+
+    changes = {"output": args.output} if args.output else {}
+    run_main(args.config, progress=not args.no_progress, argv=args.argv, **changes)
+    return 0
+
+
+def add_parsers(sub: argparse._SubParsersAction) -> None:
+    """Register ``train``, ``evaluate`` and ``main``."""
+    p = sub.add_parser("train", help="train a PPO/SAC agent",
+                       description="Train a stable-baselines3 agent from configs/agents/*.yaml.")
+    p.add_argument("config", help="agent config: ppo, sac or a YAML path")
+    p.add_argument("--env", default=None, help="environment ID (a block of the config)")
+    p.add_argument("--timesteps", type=int, default=None, help="override n_timesteps")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--run-dir", default=None, help="output folder (default results/...)")
+    p.add_argument("--resume", default=None, help="checkpoint .zip to continue from")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.set_defaults(run=_train)
+
+    p = sub.add_parser("evaluate", help="evaluate baselines and agents, write a report",
+                       description="Evaluate policies over the same seeded wind episodes.")
+    p.add_argument("--scenario", default="adaptive", help="environment config (configs/envs)")
+    p.add_argument("--agent", action="append", default=[], help="run folder of a trained "
+                   "agent (repeatable)")
+    p.add_argument("--baselines", default="nominal,best-fixed,oracle,random",
+                   help="comma-separated: nominal, best-fixed, oracle, random ('' for none)")
+    p.add_argument("--best-fixed", default=None, help="best_fixed.json of a main-job run "
+                   "(else optimised now)")
+    p.add_argument("--backend", choices=["slowflow", "rom", "both"], default="both")
+    p.add_argument("--episodes", type=int, default=10)
+    p.add_argument("--seed", type=int, default=1000, help="first episode seed")
+    p.add_argument("--out", default="results/evaluation", help="report folder")
+    p.set_defaults(run=_evaluate)
+
+    p = sub.add_parser("main", help="the main job: train, evaluate, report",
+                       description="Train PPO and SAC on the slow flow, evaluate them and the "
+                                   "baselines on both backends, write the report.")
+    p.add_argument("config", nargs="?", default=None, help="main-job config "
+                   "(default configs/main.yaml)")
+    p.add_argument("--output", default=None, help="override the output folder")
+    p.add_argument("--no-progress", action="store_true", help="no progress bars")
+    p.set_defaults(run=_main)
