@@ -4,7 +4,7 @@
 PYTHON ?= python3
 TORCH_CPU ?= torch==2.13.0
 
-.PHONY: install install-dev demo test test-slow lint bench
+.PHONY: install install-dev demo quick test test-slow lint bench
 
 install:
 	$(PYTHON) -m pip install --quiet "$(TORCH_CPU)"
@@ -14,7 +14,13 @@ install-dev:
 	$(PYTHON) -m pip install --quiet "$(TORCH_CPU)"
 	$(PYTHON) -m pip install --quiet -e ".[dev]"
 
+# The main job (about 16 minutes on 2 cores): best fixed setting, PPO and SAC trained on the
+# slow flow, every policy evaluated on both backends, report in results/main/report.md.
 demo: install
+	vivgym main configs/main.yaml
+
+# A one-minute look at the physics: modes and a steady simulation of the Fig. 8 conductor.
+quick: install
 	mkdir -p results
 	vivgym modes configs/paper/fig8.yaml --count 5
 	vivgym simulate configs/paper/fig8.yaml --sigma 0 --plot results/fig8_sigma0.png
@@ -28,3 +34,5 @@ test-slow: install-dev
 
 bench: install
 	vivgym bench rom
+	vivgym bench slowflow
+	vivgym bench env

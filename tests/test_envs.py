@@ -301,3 +301,16 @@ def test_backends_agree_within_five_percent_on_three_scenarios() -> None:
     chosen = {k: SCENARIOS[k] for k in ("default (log-OU, 3 %)", "constant wind", "gust steps")}
     for row in backend_agreement(chosen, policies=("nominal", "drift")):
         assert abs(row["difference"]) < 0.05, row
+
+
+def test_variant_with_one_absorber_and_another_sensor() -> None:
+    env = gym.make(SLOW, config="one_absorber")
+    assert env.action_space.shape == (2,) and env.observation_space.shape == (4,)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        check_env(env.unwrapped)
+    engine = env.unwrapped.engine
+    assert engine.sensor_gain == pytest.approx(abs(float(engine.basis.shape.derivative(0.25))))
+    obs, _ = env.reset(seed=0)
+    obs, *_ = env.step(np.array([1.0, 0.0], dtype=np.float32))
+    assert np.all(np.isfinite(obs))
