@@ -119,3 +119,20 @@ def test_interval_and_targets_arithmetic() -> None:
         == "50.0 %"
     assert checks["PPO closes >= 70 % o"]["value"] == "75.0 %"
     assert not checks["PPO (trained on the "]["met"]
+
+
+@pytest.mark.slow
+def test_best_fixed_beats_a_per_absorber_grid() -> None:
+    """The optimiser's best fixed setting against a 5⁴ grid over per-absorber settings (on 8
+    of the 16 episodes the optimiser used): nothing on the grid is better by more than 1 %."""
+    import itertools
+
+    from agents.baselines import best_fixed_setting
+
+    seeds = np.arange(5000, 5008)
+    kw = {"config": "adaptive"}
+    best = best_fixed_setting(SLOW, seeds=seeds, env_kwargs=kw)
+    values = np.linspace(-1.0, 1.0, 5)
+    grid = min(fixed_setting_cost(SLOW, np.array(s), seeds=seeds, env_kwargs=kw)
+               for s in itertools.product(values, values, values, values))
+    assert grid >= 0.99 * best["cost"], (grid, best)
