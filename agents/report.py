@@ -144,6 +144,8 @@ def write_report(out_dir: str | Path, results: dict[str, list[PolicyResult]], *,
     lines += ["## Targets", ""]
     for c in checks:
         lines.append(f"- {'MET' if c['met'] else 'MISSED'}: {c['check']}: {c['value']}")
+    if not checks:
+        lines.append("(none applies: the targets compare best fixed, oracle adaptive and PPO)")
     lines.append("")
     for env_id, rows in summaries.items():
         lines += [f"## {BACKEND_NAMES.get(env_id, env_id)} (`{env_id}`)", ""]
