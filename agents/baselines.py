@@ -29,12 +29,14 @@ from vivgym.envs import kernels
 from vivgym.envs.engine import Engine
 
 __all__ = [
+    "FixedCost",
     "FixedPolicy",
     "OracleAdaptive",
     "RandomPolicy",
     "best_fixed_setting",
     "fixed_setting_cost",
     "grid_check",
+    "shared_grid",
 ]
 
 
@@ -126,15 +128,9 @@ class OracleAdaptive(_Policy):
         if engine.batch != 1:
             raise ValueError("OracleAdaptive: bind a single environment's engine")
         self.engine = engine
-        m = engine.mapping.action_size
-        grid = []
-        for f, c in itertools.product(np.linspace(-1.0, 1.0, self.frequency_points),
-                                      np.linspace(-1.0, 1.0, self.damping_points)):
-            row = np.empty(m)
-            row[0::2], row[1::2] = f, c
-            grid.append(row)
-        self.targets = np.array(grid)
-        n = len(grid)
+        self.targets = shared_grid(self.frequency_points, self.damping_points,
+                                   engine.mapping.action_size)
+        n = len(self.targets)
         self._params = np.tile(engine.base, (n, 1))
         self._k = np.empty((n, engine.n_absorbers))
         self._c = np.empty_like(self._k)
@@ -192,24 +188,43 @@ class OracleAdaptive(_Policy):
         return targets[best].astype(np.float32), state
 
 
+def shared_grid(frequency_points: int, damping_points: int, size: int) -> NDArray:
+    """Settings (shape ``(F·C, size)``) on a grid over ``[−1, 1]²`` with every absorber alike:
+    ``(s_f, s_c)`` repeated per absorber, frequency-major."""
+    pairs = itertools.product(np.linspace(-1.0, 1.0, frequency_points),
+                              np.linspace(-1.0, 1.0, damping_points))
+    return np.array([np.tile(pair, size // 2) for pair in pairs])
+
+
+class FixedCost:
+    """Expected cost of fixed target settings: the mean over seeded episodes of the
+    episode-mean sensor amplitude over ``a_ref``, on one vector environment (one copy per
+    seed) reset with the same seeds for every setting (common random numbers)."""
+
+    def __init__(self, env_id: str, seeds: NDArray,
+                 env_kwargs: dict[str, Any] | None = None) -> None:
+        import gymnasium as gym
+
+        self.seeds = [int(s) for s in seeds]
+        self.vec = gym.make_vec(env_id, num_envs=len(self.seeds),
+                                vectorization_mode="vector_entry_point", **(env_kwargs or {}))
+        self.engine = self.vec.unwrapped.engine
+
+    def __call__(self, setting: NDArray) -> float:
+        self.vec.reset(seed=self.seeds)
+        action = np.tile(np.asarray(setting, dtype=np.float32), (len(self.seeds), 1))
+        steps = self.engine.config.episode_steps
+        total = np.zeros(len(self.seeds))
+        for _ in range(steps):
+            *_, info = self.vec.step(action)
+            total += info["amplitude"]
+        return float(np.mean(total / steps) / self.engine.amplitude_scale)
+
+
 def fixed_setting_cost(env_id: str, setting: NDArray, *, seeds: NDArray,
                        env_kwargs: dict[str, Any] | None = None) -> float:
-    """Expected cost of a fixed target setting: the mean over the seeded episodes of the
-    episode-mean sensor amplitude over ``a_ref`` (common random numbers: the same seeds for
-    every setting), on a vector environment."""
-    import gymnasium as gym
-
-    vec = gym.make_vec(env_id, num_envs=len(seeds), vectorization_mode="vector_entry_point",
-                       **(env_kwargs or {}))
-    vec.reset(seed=[int(s) for s in seeds])
-    action = np.tile(np.asarray(setting, dtype=np.float32), (len(seeds), 1))
-    steps = vec.unwrapped.engine.config.episode_steps
-    total = np.zeros(len(seeds))
-    for _ in range(steps):
-        *_, info = vec.step(action)
-        total += info["amplitude"]
-    vec.close()
-    return float(np.mean(total / steps) / vec.unwrapped.engine.amplitude_scale)
+    """One :class:`FixedCost` evaluation."""
+    return FixedCost(env_id, seeds, env_kwargs)(setting)
 
 
 def best_fixed_setting(env_id: str, *, seeds: NDArray, env_kwargs: dict[str, Any] | None = None,
@@ -221,22 +236,18 @@ def best_fixed_setting(env_id: str, *, seeds: NDArray, env_kwargs: dict[str, Any
     point, with at most ``budget`` cost evaluations; settings are kept inside ``[−1, 1]`` by
     the ``clip`` of the candidate (the cost of a clipped point is that of its clip).
     """
-    import gymnasium as gym
-
-    probe = gym.make(env_id, **(env_kwargs or {})).unwrapped
-    m = probe.action_space.shape[0]
+    fixed = FixedCost(env_id, seeds, env_kwargs)
+    m = fixed.engine.mapping.action_size
     evaluations: list[tuple[NDArray, float]] = []
 
     def cost(x: NDArray) -> float:
         s = np.clip(np.asarray(x, dtype=float), -1.0, 1.0)
-        value = fixed_setting_cost(env_id, s, seeds=seeds, env_kwargs=env_kwargs)
+        value = fixed(s)
         evaluations.append((s, value))
         return value
 
     best_s, best_v = None, np.inf
-    for f, c in itertools.product(np.linspace(-1, 1, grid), np.linspace(-1, 1, 5)):
-        s = np.empty(m)
-        s[0::2], s[1::2] = f, c
+    for s in shared_grid(grid, 5, m):
         v = cost(s)
         if v < best_v:
             best_s, best_v = s, v
@@ -259,13 +270,9 @@ def grid_check(env_id: str, best: NDArray, *, seeds: NDArray,
                ) -> dict[str, Any]:
     """Is ``best`` really best? A shared-setting grid (``points`` frequency × ``points``
     damping values) on the same episodes; returns the grid's best and its cost ratio."""
-    best_cost = fixed_setting_cost(env_id, best, seeds=seeds, env_kwargs=env_kwargs)
-    m = len(best)
-    rows = []
-    for f, c in itertools.product(np.linspace(-1, 1, points), np.linspace(-1, 1, points)):
-        s = np.empty(m)
-        s[0::2], s[1::2] = f, c
-        rows.append((s, fixed_setting_cost(env_id, s, seeds=seeds, env_kwargs=env_kwargs)))
+    fixed = FixedCost(env_id, seeds, env_kwargs)
+    best_cost = fixed(best)
+    rows = [(s, fixed(s)) for s in shared_grid(points, points, len(best))]
     grid_s, grid_v = min(rows, key=lambda sv: sv[1])
     return {"best_cost": best_cost, "grid_setting": grid_s, "grid_cost": grid_v,
             "grid_points": len(rows), "improvement": 1.0 - grid_v / best_cost}

@@ -109,9 +109,8 @@ def evaluate_policy(policy: Any, env_id: str, seeds: list[int], *,
             action, state = policy.predict(obs, state=state, episode_start=np.array([start]),
                                            deterministic=True)
             start = False
-            before = engine.settings[0].copy()
             obs, _, terminated, truncated, info = env.step(np.asarray(action, dtype=np.float32))
-            effort += float(np.sum((engine.settings[0] - before) ** 2))
+            effort += float(np.sum(engine.change[0] ** 2))
             amplitude.append(info["amplitude"] / scale)
             wind.append(info["wind_speed"])
             detuning.append(info["detuning"])

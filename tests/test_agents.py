@@ -127,12 +127,12 @@ def test_best_fixed_beats_a_per_absorber_grid() -> None:
     of the 16 episodes the optimiser used): nothing on the grid is better by more than 1 %."""
     import itertools
 
-    from agents.baselines import best_fixed_setting
+    from agents.baselines import FixedCost, best_fixed_setting
 
     seeds = np.arange(5000, 5008)
     kw = {"config": "adaptive"}
     best = best_fixed_setting(SLOW, seeds=seeds, env_kwargs=kw)
     values = np.linspace(-1.0, 1.0, 5)
-    grid = min(fixed_setting_cost(SLOW, np.array(s), seeds=seeds, env_kwargs=kw)
-               for s in itertools.product(values, values, values, values))
+    cost = FixedCost(SLOW, seeds, kw)
+    grid = min(cost(np.array(s)) for s in itertools.product(values, values, values, values))
     assert grid >= 0.99 * best["cost"], (grid, best)

@@ -7,13 +7,15 @@ __all__ = ["ENV_IDS", "register_envs"]
 ENV_IDS = ("vivgym/ConductorVIV-v0", "vivgym/ConductorVIVSlowFlow-v0")
 """The registered environment IDs (ROM, slow flow)."""
 
-EPISODE_STEPS = 200
-"""Registered ``max_episode_steps`` (the default config's ``episode_steps``)."""
-
-
 def register_envs() -> None:
-    """Register both IDs with Gymnasium (idempotent)."""
+    """Register both IDs with Gymnasium (idempotent); ``max_episode_steps`` is the default
+    configuration's ``episode_steps``."""
     import gymnasium as gym
+    import yaml
+
+    from vivgym.envs.config import DEFAULT_CONFIG
+
+    episode_steps = int(yaml.safe_load(DEFAULT_CONFIG.read_text())["episode_steps"])
 
     targets = {
         "vivgym/ConductorVIV-v0": ("ConductorVIVEnv", "ConductorVIVVectorEnv"),
@@ -25,4 +27,4 @@ def register_envs() -> None:
             continue
         gym.register(id=env_id, entry_point=f"vivgym.envs.conductor:{single}",
                      vector_entry_point=f"vivgym.envs.vector:{vector}",
-                     max_episode_steps=EPISODE_STEPS)
+                     max_episode_steps=episode_steps)

@@ -70,6 +70,12 @@ def _only(data: Mapping[str, Any], key: str, allowed: tuple[str, ...]) -> None:
             raise ConfigError(f"{key}.{name}: unknown key (allowed: {', '.join(sorted(allowed))})")
 
 
+def _with_defaults(cls: type, data: Mapping[str, Any], key: str) -> dict[str, Any]:
+    """``data`` over the dataclass ``cls``'s defaults; unknown keys are errors."""
+    _only(data, key, tuple(cls.__dataclass_fields__))
+    return {**asdict(cls()), **data}
+
+
 def _number(value: object, key: str, low: float | None = None, high: float | None = None, *,
             low_open: bool = False, high_open: bool = False) -> float:
     number = evaluate_number(value, key)
@@ -127,9 +133,7 @@ class Actuation:
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any], key: str) -> Actuation:
-        _only(data, key, tuple(cls.__dataclass_fields__))
-        d = asdict(cls())
-        d.update(data)
+        d = _with_defaults(cls, data, key)
         out = cls(
             shared=_flag(d["shared"], f"{key}.shared"),
             mode=_choice(d["mode"], f"{key}.mode", ("setting", "increment")),
@@ -166,9 +170,7 @@ class Sensor:
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any], key: str) -> Sensor:
-        _only(data, key, tuple(cls.__dataclass_fields__))
-        d = asdict(cls())
-        d.update(data)
+        d = _with_defaults(cls, data, key)
         return cls(
             position=_number(d["position"], f"{key}.position", 0.0, 1.0, low_open=True,
                              high_open=True),
@@ -187,9 +189,7 @@ class RewardWeights:
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any], key: str) -> RewardWeights:
-        _only(data, key, tuple(cls.__dataclass_fields__))
-        d = asdict(cls())
-        d.update(data)
+        d = _with_defaults(cls, data, key)
         return cls(amplitude=_number(d["amplitude"], f"{key}.amplitude", 0.0),
                    effort=_number(d["effort"], f"{key}.effort", 0.0))
 
@@ -215,9 +215,7 @@ class IntegratorSettings:
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any], key: str) -> IntegratorSettings:
-        _only(data, key, tuple(cls.__dataclass_fields__))
-        d = asdict(cls())
-        d.update(data)
+        d = _with_defaults(cls, data, key)
         spp = d["steps_per_period"]
         if not isinstance(spp, int) or isinstance(spp, bool) or spp < 8:
             raise ConfigError(f"{key}.steps_per_period: must be an integer >= 8, got {spp!r}")

@@ -33,8 +33,8 @@ from vivgym.envs.actuation import ActionMapping
 from vivgym.envs.config import EnvConfig
 from vivgym.physics.basis import modal_basis
 from vivgym.physics.integrators import LawsonBatch
-from vivgym.physics.rom import HEAD, rom_parameters, state_size
-from vivgym.physics.slowflow import structural_branch
+from vivgym.physics.rom import rom_parameters, state_size
+from vivgym.physics.slowflow import absorber_amplitudes, structural_branch
 from vivgym.physics.states import complex_amplitudes, rom_state
 from vivgym.wind import sample_wind
 
@@ -217,11 +217,9 @@ class Engine:
 
     def measured_frequency(self) -> NDArray:
         """Noisy reading of the shedding frequency of each copy's next interval."""
-        idx = np.arange(self.batch)
-        step = np.minimum(self.steps, self.filled - 1)
-        u = self.wind[idx, step]
-        return self.omega_ref * u * (1.0 + self.config.sensor.frequency_noise
-                                     * self.noise[idx, step])
+        out = np.empty(self.batch)
+        kernels.measured_frequencies(self.wind, self.noise, self.steps, self.setup, out)
+        return self.omega_ref * out
 
     def detuning(self) -> NDArray:
         """``σ = (ω̄_s − ω_y)/ε²`` of the last interval (paper units)."""
@@ -243,6 +241,10 @@ class Engine:
         """``(y, v)``: modal cable displacement and absorber displacements of copy ``i`` now
         (for rendering)."""
         raise NotImplementedError
+
+    def _phi(self, i: int) -> NDArray:
+        """Copy ``i``'s suspended-mass amplitudes in its current structural mode."""
+        return absorber_amplitudes(self.params[i], self.omega_y[i])
 
 
 class SlowFlowEngine(Engine):
@@ -281,13 +283,6 @@ class SlowFlowEngine(Engine):
         y = 2.0 * A.real
         return y, self._phi(i) * y
 
-    def _phi(self, i: int) -> NDArray:
-        p = self.params[i]
-        k, yp = self.k[i], self.basis.y_absorbers
-        alpha2 = 1.0 / p[HEAD + 1::5]
-        return np.where(k > 0.0, k * yp / (k - alpha2 * self.omega_y[i] ** 2), 0.0)
-
-
 class RomEngine(Engine):
     """The Galerkin ROM (paper Eq. 38), Lawson-integrated; state ``(y, ẏ, q, q̇, v, v̇, …)``."""
 
@@ -305,8 +300,6 @@ class RomEngine(Engine):
         top = self.omega_ref * (1.0 + config.sensor.frequency_range)
         self.n_steps = max(math.ceil(config.decision_interval * top * spp / (2 * math.pi)),
                            spp + 1)
-
-    _phi = SlowFlowEngine._phi
 
     def _warm_start(self, rows: NDArray) -> None:
         omega = self.omega_y[rows]

@@ -29,6 +29,7 @@ __all__ = [
     "SETUP_SIZE",
     "absorber_settings",
     "configure",
+    "measured_frequencies",
     "move_settings",
     "observe_sensors",
     "score",
@@ -93,13 +94,28 @@ def _flow(params: NDArray, base: NDArray, k: NDArray, c: NDArray, omega_s: float
 
 
 @numba.njit(cache=True, inline="always")
+def _measured(wind: NDArray, noise: NDArray, steps: NDArray, setup: NDArray, i: int) -> float:
+    """``ω_meas/ω_ref`` of copy ``i``: the wind of its next interval with relative sensor noise
+    ``frequency_noise · N(0, 1)``."""
+    n = steps[i]
+    return wind[i, n] * (1.0 + setup[S_NOISE] * noise[i, n])
+
+
+@numba.njit(cache=True)
+def measured_frequencies(wind: NDArray, noise: NDArray, steps: NDArray, setup: NDArray,
+                         out: NDArray) -> None:
+    """``ω_meas/ω_ref`` of every copy (what the frequency sensor reads) into ``out``."""
+    for i in range(out.shape[0]):
+        out[i] = _measured(wind, noise, steps, setup, i)
+
+
+@numba.njit(cache=True, inline="always")
 def _sensors(amplitude: NDArray, settings: NDArray, wind: NDArray, noise: NDArray,
              steps: NDArray, obs: NDArray, setup: NDArray, i: int) -> None:
     """Sensor observation of copy ``i``: ``A/a_ref`` (≤ limit), measured frequency of the next
     interval (in ``[−1, 1]``), settings."""
     obs[i, 0] = min(setup[S_LIMIT], max(0.0, amplitude[i] / setup[S_AREF]))
-    n = steps[i]
-    measured = wind[i, n] * (1.0 + setup[S_NOISE] * noise[i, n])  # ω_meas/ω_ref
+    measured = _measured(wind, noise, steps, setup, i)
     obs[i, 1] = min(1.0, max(-1.0, (measured - 1.0) / setup[S_FRANGE]))
     for j in range(settings.shape[1]):
         obs[i, 2 + j] = settings[i, j]

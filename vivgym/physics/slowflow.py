@@ -37,6 +37,8 @@ from vivgym.physics.rom import HEAD, RomParameters, flow_damping
 __all__ = [
     "SLOW_HEAD",
     "SlowFlowCoefficients",
+    "absorber_amplitude",
+    "absorber_amplitudes",
     "branch_frequency",
     "modal_sums",
     "pack_slow_vector",
@@ -326,21 +328,40 @@ def branch_frequency(p: NDArray, branch: int, guess: float) -> float:
 
 
 @numba.njit(cache=True)
+def absorber_amplitude(p: NDArray, j: int, omega: float) -> float:
+    """``φ_j = k_j Y_j/(k_j − α2j ω²)``: suspended mass ``j``'s amplitude per unit cable
+    amplitude in the structural mode at ``omega`` of ROM parameters ``p`` (0 if ``k_j = 0``)."""
+    base = HEAD + 5 * j
+    k = p[base + 2]
+    if k == 0.0:
+        return 0.0
+    return k * p[base + 1] * p[base] / (k * p[base + 1] - omega * omega)
+
+
+@numba.njit(cache=True)
+def absorber_amplitudes(p: NDArray, omega: float) -> NDArray:
+    """:func:`absorber_amplitude` of every absorber, shape ``(n,)``."""
+    n = (p.shape[0] - HEAD) // 5
+    out = np.empty(n)
+    for j in range(n):
+        out[j] = absorber_amplitude(p, j, omega)
+    return out
+
+
+@numba.njit(cache=True)
 def modal_sums(p: NDArray, omega: float) -> tuple[float, float, float]:
     """Modal mass ``m = M + Σ α2p φ_p²``, absorber damping ``Σ c_p (Y_p − φ_p)²`` and
     ``κ_eff = κ + Σ γ_p (Y_p − φ_p)⁴`` of the structural mode at ``omega`` of ROM parameters
     ``p`` (``φ_p = k_p Y_p/(k_p − α2p ω²)``)."""
     n = (p.shape[0] - HEAD) // 5
-    lam = omega * omega
     mass = 1.0 / p[0]
     damping = 0.0
     kappa = p[3]
     for j in range(n):
         base = HEAD + 5 * j
-        yp, inv_a2, k = p[base], p[base + 1], p[base + 2]
-        phi = 0.0 if k == 0.0 else k * inv_a2 * yp / (k * inv_a2 - lam)
-        rel = yp - phi
-        mass += phi * phi / inv_a2
+        phi = absorber_amplitude(p, j, omega)
+        rel = p[base] - phi
+        mass += phi * phi / p[base + 1]
         damping += p[base + 4] * rel * rel
         kappa += p[base + 3] * rel * rel * rel * rel
     return mass, damping, kappa
