@@ -144,7 +144,7 @@ class OracleAdaptive(_Policy):
         n = len(targets)
         rows = np.arange(n)
         u = e.measured_frequency()[0] / e.omega_ref
-        wind = np.full((n, 1), u)
+        wind = np.full((1, n), u)  # (decision, copy)
         steps = np.zeros(n, dtype=np.int64)
         omega_s = np.empty(n)
         a, q, gamma = e.slow_state()

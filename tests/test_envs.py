@@ -229,7 +229,9 @@ def test_retuning_moves_the_structure_against_a_steady_wind() -> None:
     up = np.array([1.0, 0.0, 1.0, 0.0], dtype=np.float32)
     infos = [env.step(up)[4] for _ in range(5)]
     omegas = [i["structure_frequency"] for i in infos]
-    assert all(b > a for a, b in itertools.pairwise(omegas))
+    # four rate-limited moves (0.25 each) reach the end stop; the fifth leaves it there
+    assert all(b > a for a, b in itertools.pairwise(omegas[:4]))
+    assert omegas[4] == pytest.approx(omegas[3], rel=1e-14)
     assert infos[-1]["stiffness"] == pytest.approx(env.unwrapped.engine.mapping.k_nominal
                                                    * 1.15 ** 2, rel=1e-12)
     eps2 = 1e-4

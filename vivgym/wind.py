@@ -21,15 +21,16 @@ Every draw comes from the ``numpy.random.Generator`` passed in (the environment'
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
+import numba
 import numpy as np
-import scipy.signal
 from numpy.typing import ArrayLike, NDArray
 
 from vivgym.errors import ConfigError
 
-__all__ = ["WIND_KINDS", "WindScenario", "sample_wind"]
+__all__ = ["WIND_KINDS", "WindScenario", "sample_wind", "sample_winds"]
 
 WIND_KINDS = ("constant", "ramp", "ou", "gusts", "replay")
 
@@ -98,16 +99,21 @@ class WindScenario:
                 raise ConfigError("wind.series_speed: every speed must be finite and > 0")
 
 
+@numba.njit(cache=True)
 def _ar1(x0: float, decay: NDArray, kicks: NDArray) -> NDArray[np.float64]:
     """``x_0 = x0``, ``x_i = decay_{i-1} x_{i-1} + kicks_{i-1}`` (exact OU transitions)."""
-    if len(decay) and np.all(decay == decay[0]):  # uniform times: a linear filter in C
-        out = scipy.signal.lfilter([1.0], [1.0, -decay[0]], np.concatenate([[x0], kicks]))
-        return np.asarray(out, dtype=float)
-    x = np.empty(len(decay) + 1)
+    x = np.empty(decay.shape[0] + 1)
     x[0] = x0
-    for i in range(len(decay)):
+    for i in range(decay.shape[0]):
         x[i + 1] = x[i] * decay[i] + kicks[i]
     return x
+
+
+def _checked_times(times: ArrayLike) -> NDArray[np.float64]:
+    t = np.asarray(times, dtype=float)
+    if t.ndim != 1 or len(t) == 0 or not np.all(np.isfinite(t)) or np.any(np.diff(t) < 0.0):
+        raise ValueError("times: expected a non-empty, finite, non-decreasing 1-D array")
+    return t
 
 
 def sample_wind(scenario: WindScenario, times: ArrayLike, rng: np.random.Generator, *,
@@ -131,32 +137,53 @@ def sample_wind(scenario: WindScenario, times: ArrayLike, rng: np.random.Generat
     ndarray, shape (m,)
         Positive speeds.
     """
-    t = np.asarray(times, dtype=float)
-    if t.ndim != 1 or len(t) == 0 or not np.all(np.isfinite(t)) or np.any(np.diff(t) < 0.0):
-        raise ValueError("times: expected a non-empty, finite, non-decreasing 1-D array")
+    return sample_winds(scenario, times, [rng], initial=None if initial is None
+                        else [initial])[0]
+
+
+def sample_winds(scenario: WindScenario, times: ArrayLike, rngs: Sequence[np.random.Generator],
+                 *, initial: Sequence[float] | None = None) -> NDArray[np.float64]:
+    """:func:`sample_wind` for several histories at the same ``times``, history ``j`` drawn
+    from ``rngs[j]`` (the draws and results are those of ``sample_wind`` with that generator).
+
+    Returns
+    -------
+    ndarray, shape (len(rngs), m)
+    """
+    t = _checked_times(times)
     s = scenario
+    out = np.empty((len(rngs), len(t)))
+    if initial is not None and len(initial) != len(rngs):
+        raise ValueError(f"initial: expected {len(rngs)} values, got {len(initial)}")
     if s.kind == "constant":
-        return np.full(t.shape, s.speed)
-    if s.kind == "ramp":
-        frac = np.clip(t / s.ramp_time, 0.0, 1.0)
-        return s.speed + (s.end_speed - s.speed) * frac
-    if s.kind == "ou":
-        first = rng.standard_normal()  # the stationary start, drawn even when continuing
-        x0 = s.std * first if initial is None else float(initial)
+        out[:] = s.speed
+    elif s.kind == "ramp":
+        out[:] = s.speed + (s.end_speed - s.speed) * np.clip(t / s.ramp_time, 0.0, 1.0)
+    elif s.kind == "ou":
         decay = np.exp(-np.diff(t) / s.correlation_time)
-        kicks = s.std * np.sqrt(1.0 - decay ** 2) * rng.standard_normal(len(t) - 1)
-        return s.speed * np.exp(_ar1(x0, decay, kicks))
-    if s.kind == "gusts":
-        counts = rng.poisson(s.gust_rate * np.diff(t))
-        levels = s.gust_std * rng.standard_normal(len(t))  # the level after a step at i
-        x = np.empty(t.shape)
-        x[0] = 0.0 if initial is None else float(initial)
-        for i in range(1, len(t)):
-            x[i] = levels[i] if counts[i - 1] > 0 else x[i - 1]
-        return s.speed * np.exp(x)
-    # replay
-    st = np.array(s.series_time)
-    if t[0] < st[0] or t[-1] > st[-1]:
-        raise ValueError(f"times: the replayed series covers [{st[0]:g}, {st[-1]:g}], "
-                         f"asked for [{t[0]:g}, {t[-1]:g}]")
-    return np.interp(t, st, np.array(s.series_speed))
+        spread = s.std * np.sqrt(1.0 - decay ** 2)
+        for j, rng in enumerate(rngs):
+            first = rng.standard_normal()  # the stationary start, drawn even when continuing
+            x0 = s.std * first if initial is None else float(initial[j])
+            kicks = spread * rng.standard_normal(len(t) - 1)
+            out[j] = _ar1(x0, decay, kicks)
+        np.exp(out, out=out)
+        out *= s.speed
+    elif s.kind == "gusts":
+        dt = np.diff(t)
+        for j, rng in enumerate(rngs):
+            counts = rng.poisson(s.gust_rate * dt)
+            levels = s.gust_std * rng.standard_normal(len(t))  # the level after a step at i
+            x = out[j]
+            x[0] = 0.0 if initial is None else float(initial[j])
+            for i in range(1, len(t)):
+                x[i] = levels[i] if counts[i - 1] > 0 else x[i - 1]
+        np.exp(out, out=out)
+        out *= s.speed
+    else:  # replay
+        st = np.array(s.series_time)
+        if t[0] < st[0] or t[-1] > st[-1]:
+            raise ValueError(f"times: the replayed series covers [{st[0]:g}, {st[-1]:g}], "
+                             f"asked for [{t[0]:g}, {t[-1]:g}]")
+        out[:] = np.interp(t, st, np.array(s.series_speed))
+    return out

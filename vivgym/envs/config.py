@@ -22,6 +22,7 @@ from vivgym.config import load_parameter_set, with_override
 from vivgym.errors import ConfigError
 from vivgym.expressions import evaluate_number
 from vivgym.params import System
+from vivgym.physics.slow_etd import DEFAULT_STEP_PHASE
 from vivgym.wind import WindScenario
 
 __all__ = [
@@ -200,14 +201,22 @@ class IntegratorSettings:
 
     Attributes
     ----------
+    method : {"etd", "rosenbrock"}
+        The slow flow's integrator between decisions: ETDRK4 with the beat of the cable exact
+        (:mod:`vivgym.physics.slow_etd`, fast) or the adaptive A-stable Rosenbrock method
+        (:func:`~vivgym.physics.slow_integrator.advance_wake_frame`, error-controlled).
+    step_phase : float
+        ETDRK4: largest turn (rad) of the flow's fastest rate per step, in ``(0, 2]``.
     rtol, atol : float
-        Tolerances of the slow flow's adaptive Rosenbrock method.
+        Tolerances of the Rosenbrock method.
     steps_per_period : int
         Lawson steps per shedding period of the ROM (≥ 8).
     precision : {"float64", "float32"}
         Arithmetic of the ROM's vector environment.
     """
 
+    method: str = "etd"
+    step_phase: float = DEFAULT_STEP_PHASE
     rtol: float = 1e-6
     atol: float = 1e-9
     steps_per_period: int = 20
@@ -219,7 +228,10 @@ class IntegratorSettings:
         spp = d["steps_per_period"]
         if not isinstance(spp, int) or isinstance(spp, bool) or spp < 8:
             raise ConfigError(f"{key}.steps_per_period: must be an integer >= 8, got {spp!r}")
-        return cls(rtol=_number(d["rtol"], f"{key}.rtol", 1e-13, 1e-2),
+        return cls(method=_choice(d["method"], f"{key}.method", ("etd", "rosenbrock")),
+                   step_phase=_number(d["step_phase"], f"{key}.step_phase", 0.0, 2.0,
+                                      low_open=True),
+                   rtol=_number(d["rtol"], f"{key}.rtol", 1e-13, 1e-2),
                    atol=_number(d["atol"], f"{key}.atol", 1e-16, 1e-2),
                    steps_per_period=spp,
                    precision=_choice(d["precision"], f"{key}.precision",

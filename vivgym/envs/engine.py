@@ -36,7 +36,7 @@ from vivgym.physics.integrators import LawsonBatch
 from vivgym.physics.rom import rom_parameters, state_size
 from vivgym.physics.slowflow import absorber_amplitudes, structural_branch
 from vivgym.physics.states import complex_amplitudes, rom_state
-from vivgym.wind import sample_wind
+from vivgym.wind import sample_wind, sample_winds
 
 __all__ = ["BACKENDS", "Engine", "RomEngine", "SlowFlowEngine", "make_engine"]
 
@@ -89,8 +89,9 @@ class Engine:
         self.omega_s = np.full(batch, self.omega_ref)
         self.steps = np.zeros(batch, dtype=np.int64)
         horizon = cfg.episode_steps + 1
-        self.wind = np.ones((batch, horizon))
-        self.noise = np.zeros((batch, horizon))
+        # (decision, copy): the copies' readings of one decision lie together in memory
+        self.wind = np.ones((horizon, batch))
+        self.noise = np.zeros((horizon, batch))
         self.filled = np.full(batch, horizon)
         self.phase = np.zeros(batch)
         self.amplitude = np.zeros(batch)
@@ -109,6 +110,8 @@ class Engine:
         setup[kernels.S_T] = cfg.decision_interval
         setup[kernels.S_RTOL] = cfg.integrator.rtol
         setup[kernels.S_ATOL] = cfg.integrator.atol
+        setup[kernels.S_ETD] = 1.0 if cfg.integrator.method == "etd" else 0.0
+        setup[kernels.S_STEP_PHASE] = cfg.integrator.step_phase
         setup[kernels.S_BRANCH] = self.branch
         setup[kernels.S_SENSOR_GAIN] = self.sensor_gain
         setup[kernels.S_AREF] = 1.0
@@ -154,8 +157,8 @@ class Engine:
         h = np.full(len(params), 1.0)
         status = np.zeros(len(params), dtype=np.int64)
         if duration > 0.0:
-            kernels.slow_settle(z, h, params, omega_y, np.arange(len(params)), duration,
-                                status, self.setup)
+            settle = kernels.slow_settle_parallel if self.parallel else kernels.slow_settle
+            settle(z, h, params, omega_y, np.arange(len(params)), duration, status, self.setup)
         else:
             kernels.track_frequencies(params, self.branch, omega_y)
         return z, h, status
@@ -165,14 +168,14 @@ class Engine:
         cfg = self.config
         n = cfg.episode_steps
         start = self.filled[i]
-        if start + n > self.wind.shape[1]:
-            grow = ((0, 0), (0, n))
+        if start + n > self.wind.shape[0]:
+            grow = ((0, n), (0, 0))
             self.wind = np.pad(self.wind, grow, constant_values=1.0)
             self.noise = np.pad(self.noise, grow)
         times = cfg.decision_interval * np.arange(start - 1, start + n)
-        last = math.log(self.wind[i, start - 1] / cfg.wind.speed)
-        self.wind[i, start:start + n] = sample_wind(cfg.wind, times, rng, initial=last)[1:]
-        self.noise[i, start:start + n] = rng.standard_normal(n)
+        last = math.log(self.wind[start - 1, i] / cfg.wind.speed)
+        self.wind[start:start + n, i] = sample_wind(cfg.wind, times, rng, initial=last)[1:]
+        self.noise[start:start + n, i] = rng.standard_normal(n)
         self.filled[i] = start + n
 
     # --- episodes ----------------------------------------------------------------------------
@@ -182,10 +185,10 @@ class Engine:
         cfg = self.config
         horizon = cfg.episode_steps + 1
         times = cfg.decision_interval * np.arange(horizon)
+        self.wind[:horizon, rows] = sample_winds(cfg.wind, times, [rngs[i] for i in rows]).T
         for i in rows:
             rng = rngs[i]
-            self.wind[i, :horizon] = sample_wind(cfg.wind, times, rng)
-            self.noise[i, :horizon] = rng.standard_normal(horizon)
+            self.noise[:horizon, i] = rng.standard_normal(horizon)
             self.phase[i] = rng.uniform(0.0, 2.0 * math.pi)
             self.filled[i] = horizon
         self.steps[rows] = 0

@@ -21,6 +21,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from vivgym.physics.rom import HEAD, flow_damping
+from vivgym.physics.slow_etd import advance_etd
 from vivgym.physics.slow_integrator import advance_wake_frame
 from vivgym.physics.slowflow import SLOW_HEAD, branch_frequency, slow_vector_from_rom
 
@@ -37,6 +38,7 @@ __all__ = [
     "slow_decision",
     "slow_decision_parallel",
     "slow_settle",
+    "slow_settle_parallel",
     "track_frequencies",
 ]
 
@@ -46,8 +48,8 @@ OK, UNDERFLOW, NOT_FINITE, NO_MODE = 0, 1, 2, 3
 # setup vector layout
 (S_RATE, S_INCREMENT, S_DELTA, S_CMIN, S_CMAX, S_SHARED, S_STRUCTURAL, S_STALL, S_LIFT,
  S_LIFT_SCALES, S_OMEGA_REF, S_T, S_RTOL, S_ATOL, S_BRANCH, S_SENSOR_GAIN, S_AREF, S_LIMIT,
- S_FRANGE, S_NOISE, S_W_AMPLITUDE, S_W_EFFORT) = range(22)
-SETUP_SIZE = 22
+ S_FRANGE, S_NOISE, S_W_AMPLITUDE, S_W_EFFORT, S_ETD, S_STEP_PHASE) = range(24)
+SETUP_SIZE = 24
 
 
 @numba.njit(cache=True, inline="always")
@@ -98,7 +100,7 @@ def _measured(wind: NDArray, noise: NDArray, steps: NDArray, setup: NDArray, i: 
     """``ω_meas/ω_ref`` of copy ``i``: the wind of its next interval with relative sensor noise
     ``frequency_noise · N(0, 1)``."""
     n = steps[i]
-    return wind[i, n] * (1.0 + setup[S_NOISE] * noise[i, n])
+    return wind[n, i] * (1.0 + setup[S_NOISE] * noise[n, i])
 
 
 @numba.njit(cache=True)
@@ -142,7 +144,8 @@ def _score(amplitude: NDArray, change: NDArray, status: NDArray, terms: NDArray,
 @numba.njit(cache=True, inline="always")
 def _advance_slow(z: NDArray, h: NDArray, params: NDArray, omega_y: NDArray, duration: float,
                   status: NDArray, setup: NDArray, i: int) -> None:
-    """Slow flow of copy ``i`` over ``duration`` (state left at its last finite value)."""
+    """Slow flow of copy ``i`` over ``duration`` (state left at its last finite value), by
+    ETDRK4 in pieces of at most ``T`` (its step count follows the state) or by Rosenbrock."""
     w = branch_frequency(params[i], int(setup[S_BRANCH]), omega_y[i])
     if not math.isfinite(w) or w <= 0.0:
         status[i] = NO_MODE
@@ -150,6 +153,14 @@ def _advance_slow(z: NDArray, h: NDArray, params: NDArray, omega_y: NDArray, dur
     omega_y[i] = w
     coefficients = np.empty(SLOW_HEAD)
     slow_vector_from_rom(params[i], w, 0.0, coefficients)
+    if setup[S_ETD] > 0.0:
+        pieces = max(1, math.ceil(duration / setup[S_T] - 1e-9))
+        status[i] = OK
+        for _ in range(pieces):  # z[i] is left unchanged by a failed piece
+            if advance_etd(z[i], coefficients, duration / pieces, setup[S_STEP_PHASE]) < 0:
+                status[i] = NOT_FINITE
+                return
+        return
     y = z[i].copy()
     h_next = advance_wake_frame(y, coefficients, duration, setup[S_RTOL], setup[S_ATOL], h[i])
     if h_next < 0.0:
@@ -196,7 +207,7 @@ def configure(params: NDArray, base: NDArray, settings: NDArray, k_nominal: NDAr
     """Absorbers and flow of copies ``rows`` from their settings and current wind."""
     for i in rows:
         _absorbers(settings, k_nominal, c_unit, k, c, setup, i)
-        u = wind[i, steps[i]]
+        u = wind[steps[i], i]
         omega_s[i] = u * setup[S_OMEGA_REF]
         _flow(params, base, k, c, omega_s[i], u, setup, i)
 
@@ -225,6 +236,15 @@ def slow_settle(z: NDArray, h: NDArray, params: NDArray, omega_y: NDArray, rows:
         _advance_slow(z, h, params, omega_y, duration, status, setup, i)
 
 
+@numba.njit(cache=True, parallel=True)
+def slow_settle_parallel(z: NDArray, h: NDArray, params: NDArray, omega_y: NDArray,
+                         rows: NDArray, duration: float, status: NDArray,
+                         setup: NDArray) -> None:
+    """:func:`slow_settle` with the copies spread over threads."""
+    for j in numba.prange(rows.shape[0]):
+        _advance_slow(z, h, params, omega_y, duration, status, setup, rows[j])
+
+
 @numba.njit(cache=True)
 def track_frequencies(params: NDArray, branch: int, omega_y: NDArray) -> None:
     """Update each copy's structural frequency on ``branch`` in place (``nan`` if lost)."""
@@ -241,7 +261,7 @@ def _slow_decision_one(settings: NDArray, action: NDArray, change: NDArray, k_no
                        terminated: NDArray, setup: NDArray, i: int) -> None:
     _move(settings, action, change, setup, i)
     _absorbers(settings, k_nominal, c_unit, k, c, setup, i)
-    u = wind[i, steps[i]]
+    u = wind[steps[i], i]
     omega_s[i] = u * setup[S_OMEGA_REF]
     _flow(params, base, k, c, omega_s[i], u, setup, i)
     _advance_slow(z, h, params, omega_y, setup[S_T], status, setup, i)

@@ -313,11 +313,15 @@ def branch_frequency(p: NDArray, branch: int, guess: float) -> float:
         lam = 0.5 * (lo + hi)
     for _ in range(200):
         f, df = _frequency_function(p, lam)
+        step = f / df
+        if abs(step) <= 1e-15 * lam:  # converged (before the bracket test: at the root the
+            lam -= step               # Newton step may land on a bracket end)
+            break
         if f > 0.0:
             lo = lam
         else:
             hi = lam
-        new = lam - f / df
+        new = lam - step
         if not lo < new < hi:
             new = 0.5 * (lo + hi)
         if abs(new - lam) <= 1e-15 * lam or hi - lo <= 1e-15 * hi:

@@ -1,0 +1,143 @@
+"""The environments' slow-flow integrator (ETDRK4, vivgym.physics.slow_etd) against independent
+references: the φ functions from a matrix exponential, the closed-form linear response, the
+method's order, and DOP853 on decisions of the default environment."""
+
+from __future__ import annotations
+
+import math
+from types import SimpleNamespace
+
+import gymnasium as gym
+import numpy as np
+import pytest
+import scipy.linalg
+
+import vivgym
+from vivgym.physics.slow_etd import (
+    DEFAULT_STEP_PHASE,
+    _etd_run,
+    advance_etd,
+    etd_coefficients,
+    etd_step_count,
+)
+from vivgym.physics.slow_integrator import integrate_slow_flow
+from vivgym.physics.slowflow import SLOW_HEAD, slow_vector_from_rom
+
+SLOW = vivgym.ENV_IDS[1]
+
+
+def _phi_by_expm(z: complex) -> tuple[complex, complex, complex, complex]:
+    """``(e^z, φ1, φ2, φ3)`` from the exponential of the augmented matrix (Saad's trick)."""
+    m = np.zeros((4, 4), dtype=complex)
+    m[0, 0] = z
+    m[0, 1] = m[1, 2] = m[2, 3] = 1.0
+    e = scipy.linalg.expm(m)
+    return e[0, 0], e[0, 1], e[0, 2], e[0, 3]
+
+
+@pytest.mark.parametrize("z", [0j, 1e-9 - 1e-7j, -0.003 - 0.2j, -0.01 - 0.26j, -0.01 - 0.49j,
+                               -0.01 - 0.51j, -0.05 - 3.0j, -0.4 - 0.2j, -2.0 + 0j,
+                               -0.3 - 25.0j])
+def test_etd_coefficients_match_the_augmented_matrix_exponential(z: complex) -> None:
+    ez, p1, p2, p3 = _phi_by_expm(z)
+    _, q1, _, _ = _phi_by_expm(0.5 * z)
+    expected = [ez, np.exp(0.5 * z), q1, p1 - 3 * p2 + 4 * p3, p2 - 2 * p3, 4 * p3 - p2]
+    got = etd_coefficients(z)
+    for g, e in zip(got, expected, strict=True):
+        assert abs(g - e) <= 1e-12 * max(abs(e), 1e-3)
+
+
+def _linear_vector(delta: float, decay: float, c: float) -> np.ndarray:
+    """Coefficients with the Duffing term, the wake's dynamics and its coupling off: ``B`` is
+    constant and ``Ã' = (−D − iΔ) Ã − i c B`` is linear."""
+    k = np.zeros(SLOW_HEAD)
+    k[0], k[1], k[3] = delta, decay, c
+    k[8] = 1.0  # wake model on, with k4 = k7 = 0: B' = 0
+    return k
+
+
+def test_the_beat_of_a_linear_cable_is_exact_in_two_steps() -> None:
+    delta, decay, c, b = 0.9, 0.002, 0.004, 0.11
+    k = _linear_vector(delta, decay, c)
+    a0 = complex(0.03, -0.01)
+    T = 50.0  # about 7 turns of the beat
+    ar, ai, br, bi = _etd_run(a0.real, a0.imag, b, 0.0, k, T, 2)
+    L = complex(-decay, -delta)
+    exact = np.exp(L * T) * a0 + (np.exp(L * T) - 1.0) / L * (-1j * c * b)
+    assert complex(ar, ai) == pytest.approx(exact, abs=1e-15)
+    assert (br, bi) == (b, 0.0)
+
+
+def _decision_problems(count: int, seed: int = 0) -> tuple[list[np.ndarray], list[np.ndarray],
+                                                           float]:
+    """Start states and coefficient vectors of ``count`` random-action decisions of the
+    default slow-flow environment, and the factor from ``|u|`` to ``A/a_ref``."""
+    env = gym.make(SLOW).unwrapped
+    env.reset(seed=seed)
+    env.action_space.seed(seed)
+    engine = env.engine
+    states, vectors = [], []
+    for _ in range(count):
+        states.append(engine.z[0].copy())
+        env.step(env.action_space.sample())
+        k = np.empty(SLOW_HEAD)
+        slow_vector_from_rom(engine.params[0], engine.omega_y[0], 0.0, k)
+        vectors.append(k)
+    return states, vectors, 2.0 * engine.sensor_gain / engine.amplitude_scale
+
+
+def _reference(z0: np.ndarray, k: np.ndarray, T: float) -> np.ndarray:
+    """Dormand–Prince 5(4) at rtol 1e-11 (the Rosenbrock method's partner)."""
+    co = SimpleNamespace(vector=k, wake=True)  # what integrate_slow_flow reads
+    _, states = integrate_slow_flow([z0[0], z0[1], z0[2], 0.0], co, T, rtol=1e-11,
+                                    atol=1e-14, method="dopri")
+    return states[-1, :3]
+
+
+def test_fourth_order_convergence_on_a_nonlinear_decision() -> None:
+    states, vectors, _ = _decision_problems(3)
+    z0, k = states[2], vectors[2]
+    ref = _etd_run(z0[0], z0[1], z0[2], 0.0, k, 50.0, 1024)
+    errors = []
+    for n in (32, 64):
+        got = _etd_run(z0[0], z0[1], z0[2], 0.0, k, 50.0, n)
+        errors.append(math.hypot(got[0] - ref[0], got[1] - ref[1]))
+    assert 10.0 < errors[0] / errors[1] < 24.0  # 2⁴ = 16
+
+
+def test_default_step_rule_is_accurate_on_random_decisions() -> None:
+    """Against DOP853 at rtol 1e-11 over 120 random-action decisions of the default env."""
+    states, vectors, scale = _decision_problems(120)
+    errors, steps = [], []
+    for z0, k in zip(states, vectors, strict=True):
+        y = z0.copy()
+        steps.append(advance_etd(y, k, 50.0, DEFAULT_STEP_PHASE))
+        ref = _reference(z0, k, 50.0)
+        errors.append(scale * 2.0 * math.hypot(y[0] - ref[0], y[1] - ref[1]))
+        assert y[2] == pytest.approx(ref[2], rel=1e-3)  # wake amplitude (measured ≤ 5.4e-4)
+    errors = np.array(errors)
+    assert errors.mean() < 5e-5
+    assert errors.max() < 5e-4
+    assert 10 < np.mean(steps) < 40
+
+
+def test_step_count_follows_the_detuning_and_the_wake() -> None:
+    k = _linear_vector(0.6, 0.002, 0.004)
+    assert etd_step_count(0.0, 0.0, 0.1, 0.0, k, 50.0, 0.75) == math.ceil(50 * 0.6 / 0.75)
+    k[4], k[5], k[6] = 2.0, 0.08, 6.0  # wake relaxation 2 k4 C_L0² = 0.32 at its free level
+    k[0] = 0.0
+    b_free = math.sqrt(k[5] / k[6])
+    assert etd_step_count(0.0, 0.0, b_free, 0.0, k, 50.0, 0.75) == math.ceil(
+        50 * 0.5 * 0.32 / 0.75)
+
+
+def test_a_blow_up_is_reported_and_leaves_the_state() -> None:
+    _, vectors, _ = _decision_problems(1)
+    k = vectors[0].copy()
+    k[2] = -1e12  # a wildly softening cable
+    y = np.array([1e3, 0.0, 0.1])
+    before = y.copy()
+    assert advance_etd(y, k, 50.0, DEFAULT_STEP_PHASE) == -1
+    np.testing.assert_array_equal(y, before)
+    y = np.array([np.nan, 0.0, 0.1])
+    assert advance_etd(y, vectors[0], 50.0, DEFAULT_STEP_PHASE) == -1

@@ -1,0 +1,192 @@
+"""Exponential time differencing (ETDRK4) of the slow flow: the environments' fast integrator.
+
+Between two decisions the slow flow's coefficients are constant. In the rotating frame
+(``Ã``, ``B``, see :mod:`vivgym.physics.slowflow`) its stiffest, fastest part is linear and
+diagonal: the cable amplitude turns at the detuning and decays,
+``Ã' = L Ã + N_A``, ``L = −D − iΔ``, with the small remainder
+``N_A = i k2 |Ã|² Ã − i c B``; the wake obeys ``B' = N_B = k4 (C_L0² − 4r|B|²) B + k7 Ã``.
+Cox and Matthews' fourth-order exponential Runge–Kutta method (ETDRK4; Kassam and Trefethen,
+SIAM J. Sci. Comput. 26, 2005) integrates ``Ã`` with the exact exponential of ``L`` and ``B``
+with the classical Runge–Kutta weights (the same scheme with ``L = 0``). The beat of a detuned
+cable, which an ordinary integrator must follow turn by turn at its full amplitude, is then
+exact; only the much smaller nonlinear and coupling terms are sampled.
+
+Steps are equal within a call. Their number follows the fastest rate of the flow,
+``ν = |Δ| + 3 k2 a² + 2 k7 a/b`` (``a = |Ã|``, ``b = |B|``: the beat and the amplitude-dependent
+turning rates) or half the wake's local relaxation rate ``k4 |C_L0² − 12 r b²|`` (at least
+``ω̄_s G C_L0²/2``), so that each step turns the state by at most ``step_phase`` radians:
+``n = ⌈duration · ν / step_phase⌉``. The rate is evaluated at both ends; if the end state
+asks for more than 25 % more steps, the call is repeated from its start with those steps.
+With the default 0.75 rad the error of a decision of the environments' default scenario is
+about 2e-5 of the reference amplitude on average and below 3e-4 (``tests/test_slow_etd.py``
+measures it against DOP853).
+"""
+
+from __future__ import annotations
+
+import cmath
+import math
+
+import numba
+import numpy as np
+from numpy.typing import NDArray
+
+__all__ = ["DEFAULT_STEP_PHASE", "advance_etd", "etd_coefficients", "etd_step_count"]
+
+DEFAULT_STEP_PHASE = 0.75
+"""Largest turn (rad) of the fastest slow-flow rate per step."""
+
+_TAYLOR_RADIUS = 0.25
+"""Below it the φ functions are summed as series (11 and 13 terms reach round-off)."""
+_INVERSE_FACTORIALS = np.array([1.0 / math.factorial(j) for j in range(16)])
+"""``1/j!``: Taylor coefficients of the ``φ`` functions (``φ_k(z) = Σ_j z^j/(j+k)!``)."""
+_REDO_FACTOR = 1.25
+MAX_STEPS = 10_000_000
+"""Steps above which a call gives up (a rate this large is a blow-up, not physics)."""
+
+
+@numba.njit(cache=True, inline="always")
+def _horner(z: complex, first: int, terms: int) -> complex:
+    """``Σ_{j<terms} z^j/(j + first)!``."""
+    total = 0j
+    for j in range(terms - 1, -1, -1):
+        total = total * z + _INVERSE_FACTORIALS[j + first]
+    return total
+
+
+@numba.njit(cache=True)
+def etd_coefficients(z: complex) -> tuple[complex, complex, complex, complex, complex,
+                                          complex]:
+    """ETDRK4 coefficients of ``z = L h``: ``(e^z, e^{z/2}, φ1(z/2), f1, f2, f3)`` with
+    ``f1 = φ1 − 3φ2 + 4φ3``, ``f2 = φ2 − 2φ3``, ``f3 = 4φ3 − φ2`` (of ``z``), where
+    ``φ_k(z) = Σ_j z^j/(j+k)!`` (closed forms, or the series below ``|z| = 1/4`` where they
+    cancel); at ``z = 0`` they are the classical Runge–Kutta weights
+    ``(1, 1, 1, 1/6, 1/6, 1/6)``."""
+    ez2 = cmath.exp(0.5 * z)
+    ez = ez2 * ez2
+    if abs(z) >= _TAYLOR_RADIUS:
+        inv = 1.0 / z
+        p1 = (ez - 1.0) * inv
+        p2 = (p1 - 1.0) * inv
+        p3 = (p2 - 0.5) * inv
+    else:
+        p3 = _horner(z, 3, 11)
+        p2 = 0.5 + z * p3
+        p1 = 1.0 + z * p2
+    q = (ez2 - 1.0) * (2.0 / z) if abs(z) >= 2.0 * _TAYLOR_RADIUS else _horner(0.5 * z, 1, 13)
+    return ez, ez2, q, p1 - 3.0 * p2 + 4.0 * p3, p2 - 2.0 * p3, 4.0 * p3 - p2
+
+
+@numba.njit(cache=True)
+def _rate(ar: float, ai: float, br: float, bi: float, k: NDArray) -> float:
+    """The fastest rate ``ν`` of the flow at ``(Ã, B)`` (module docstring)."""
+    a2 = ar * ar + ai * ai
+    b2 = br * br + bi * bi
+    a = math.sqrt(a2)
+    b = math.sqrt(b2)
+    turning = abs(k[0]) + 3.0 * k[2] * a2 + (2.0 * k[7] * a / b if b > 0.0 else 0.0)
+    wake = 0.5 * k[4] * max(2.0 * k[5], abs(k[5] - 3.0 * k[6] * b2))
+    return max(turning, wake)
+
+
+@numba.njit(cache=True)
+def etd_step_count(ar: float, ai: float, br: float, bi: float, k: NDArray, duration: float,
+                   step_phase: float) -> int:
+    """Equal steps ``n = ⌈duration · ν/step_phase⌉`` (at least 2) for the state ``(Ã, B)``."""
+    steps = duration * _rate(ar, ai, br, bi, k) / step_phase
+    if not steps < MAX_STEPS:  # also a NaN
+        return MAX_STEPS
+    return max(2, math.ceil(steps))
+
+
+@numba.njit(cache=True, inline="always")
+def _remainders(ar: float, ai: float, br: float, bi: float, k2: float, c: float, g: float,
+                cl: float, r4: float, k7: float) -> tuple[float, float, float, float]:
+    """``(N_A, N_B)`` as real and imaginary parts (module docstring)."""
+    a2 = ar * ar + ai * ai
+    b2 = br * br + bi * bi
+    w = g * (cl - r4 * b2)
+    return (c * bi - k2 * a2 * ai, k2 * a2 * ar - c * br, w * br + k7 * ar, w * bi + k7 * ai)
+
+
+@numba.njit(cache=True)
+def _etd_run(ar: float, ai: float, br: float, bi: float, k: NDArray, duration: float,
+             n: int) -> tuple[float, float, float, float]:
+    """``n`` equal ETDRK4 steps over ``duration`` from ``(Ã, B)``; returns the final state."""
+    h = duration / n
+    e, e2, q, f1, f2, f3 = etd_coefficients(complex(-k[1], -k[0]) * h)
+    er, ei, e2r, e2i = e.real, e.imag, e2.real, e2.imag
+    qr, qi = 0.5 * h * q.real, 0.5 * h * q.imag
+    f1r, f1i, f2r, f2i = h * f1.real, h * f1.imag, 2.0 * h * f2.real, 2.0 * h * f2.imag
+    f3r, f3i = h * f3.real, h * f3.imag
+    k2, c, g, cl, r4, k7 = k[2], k[3], k[4], k[5], k[6], k[7]
+    half, sixth = 0.5 * h, h / 6.0
+    for _ in range(n):
+        n0r, n0i, m0r, m0i = _remainders(ar, ai, br, bi, k2, c, g, cl, r4, k7)
+        xr = e2r * ar - e2i * ai
+        xi = e2r * ai + e2i * ar
+        s1r = xr + qr * n0r - qi * n0i
+        s1i = xi + qr * n0i + qi * n0r
+        t1r = br + half * m0r
+        t1i = bi + half * m0i
+        n1r, n1i, m1r, m1i = _remainders(s1r, s1i, t1r, t1i, k2, c, g, cl, r4, k7)
+        s2r = xr + qr * n1r - qi * n1i
+        s2i = xi + qr * n1i + qi * n1r
+        t2r = br + half * m1r
+        t2i = bi + half * m1i
+        n2r, n2i, m2r, m2i = _remainders(s2r, s2i, t2r, t2i, k2, c, g, cl, r4, k7)
+        dr = 2.0 * n2r - n0r
+        di = 2.0 * n2i - n0i
+        s3r = e2r * s1r - e2i * s1i + qr * dr - qi * di
+        s3i = e2r * s1i + e2i * s1r + qr * di + qi * dr
+        t3r = t1r + half * (2.0 * m2r - m0r)
+        t3i = t1i + half * (2.0 * m2i - m0i)
+        n3r, n3i, m3r, m3i = _remainders(s3r, s3i, t3r, t3i, k2, c, g, cl, r4, k7)
+        sr = n1r + n2r
+        si = n1i + n2i
+        new_r = (er * ar - ei * ai + f1r * n0r - f1i * n0i + f2r * sr - f2i * si
+                 + f3r * n3r - f3i * n3i)
+        new_i = (er * ai + ei * ar + f1r * n0i + f1i * n0r + f2r * si + f2i * sr
+                 + f3r * n3i + f3i * n3r)
+        ar, ai = new_r, new_i
+        br += sixth * (m0r + 2.0 * (m1r + m2r) + m3r)
+        bi += sixth * (m0i + 2.0 * (m1i + m2i) + m3i)
+    return ar, ai, br, bi
+
+
+@numba.njit(cache=True)
+def advance_etd(y: NDArray, k: NDArray, duration: float, step_phase: float) -> int:
+    """Advance a wake-frame slow-flow state ``y = (Re u, Im u, b)`` in place by ``duration``.
+
+    ``k``: the coefficient vector of :func:`~vivgym.physics.slowflow.slow_rhs` (wake model).
+    The state enters the rotating frame with ``B = b`` real and returns to the wake's frame at
+    the end (``u = Ã B̄/|B|``, ``b = |B|``), which the flow's phase symmetry makes exact.
+
+    Returns
+    -------
+    int
+        The number of steps taken, or −1 if the state became non-finite, the wake vanished
+        or more than :data:`MAX_STEPS` steps were asked for (``y`` is then unchanged).
+    """
+    ar0, ai0, b0 = y[0], y[1], y[2]
+    n = etd_step_count(ar0, ai0, b0, 0.0, k, duration, step_phase)
+    total = 0
+    for _ in range(8):
+        if n >= MAX_STEPS:
+            return -1
+        ar, ai, br, bi = _etd_run(ar0, ai0, b0, 0.0, k, duration, n)
+        total += n
+        if not (math.isfinite(ar) and math.isfinite(ai) and math.isfinite(br)
+                and math.isfinite(bi)):
+            return -1
+        wanted = etd_step_count(ar, ai, br, bi, k, duration, step_phase)
+        if wanted <= _REDO_FACTOR * n:
+            b = math.hypot(br, bi)
+            if not b > 0.0:
+                return -1
+            y[0] = (ar * br + ai * bi) / b
+            y[1] = (ai * br - ar * bi) / b
+            y[2] = b
+            return total
+        n = wanted
+    return -1
