@@ -164,6 +164,9 @@ def test_bad_actions_are_errors_naming_the_action() -> None:
     ({"overrides": {"lift.model": "sinusoidal"}},
      "env.parameters: the environments need the wake"),
     ({"overrides": {"absorbers.k": -1}}, "absorbers"),
+    ({"integrator": {"method": "euler"}}, "env.integrator.method: must be one of"),
+    ({"integrator": {"step_phase": 2.5}}, r"env.integrator.step_phase: must be in \(0, 2\]"),
+    ({"integrator": {"step_phase": 0}}, "env.integrator.step_phase"),
 ])
 def test_bad_config_is_an_error_naming_the_key(changes: dict, key: str) -> None:
     with pytest.raises(ConfigError, match=key):
@@ -239,6 +242,20 @@ def test_retuning_moves_the_structure_against_a_steady_wind() -> None:
         assert info["shedding_frequency"] == pytest.approx(env.unwrapped.engine.omega_ref)
         assert info["detuning"] == pytest.approx(
             (info["shedding_frequency"] - info["structure_frequency"]) / eps2)
+
+
+def test_the_two_slow_flow_integrators_agree_over_an_episode() -> None:
+    """ETDRK4 (default) against the adaptive Rosenbrock method at rtol 1e-8, with the same
+    seeded wind and random retuning: sensor amplitudes within 2e-3 a_ref at every decision."""
+    amplitudes = []
+    for integrator in ({}, {"method": "rosenbrock", "rtol": 1e-8, "atol": 1e-12}):
+        env = gym.make(SLOW, integrator=integrator, **SHORT)
+        env.reset(seed=3)
+        env.action_space.seed(3)
+        amplitudes.append([env.step(env.action_space.sample())[0][0] for _ in range(20)])
+    etd, rosenbrock = np.array(amplitudes)
+    assert np.max(np.abs(etd - rosenbrock)) < 2e-3
+    assert np.ptp(rosenbrock) > 0.1  # the retuning moves the amplitude: a real comparison
 
 
 def test_termination_at_the_amplitude_limit_and_never_nan() -> None:

@@ -15,6 +15,7 @@ import scipy.linalg
 import vivgym
 from vivgym.physics.slow_etd import (
     DEFAULT_STEP_PHASE,
+    WAKE_STEP,
     _etd_run,
     advance_etd,
     etd_coefficients,
@@ -105,20 +106,26 @@ def test_fourth_order_convergence_on_a_nonlinear_decision() -> None:
     assert 10.0 < errors[0] / errors[1] < 24.0  # 2⁴ = 16
 
 
-def test_default_step_rule_is_accurate_on_random_decisions() -> None:
-    """Against DOP853 at rtol 1e-11 over 120 random-action decisions of the default env."""
+@pytest.mark.parametrize(("step_phase", "mean_error", "max_error", "steps"),
+                         [(DEFAULT_STEP_PHASE, 1.5e-4, 2e-3, (10, 25)),
+                          (0.5, 1.5e-5, 1.5e-4, (20, 40))])
+def test_step_rule_is_accurate_on_random_decisions(step_phase: float, mean_error: float,
+                                                   max_error: float,
+                                                   steps: tuple[int, int]) -> None:
+    """Against DOP853 at rtol 1e-11 over 120 random-action decisions of the default env:
+    amplitude error in units of a_ref, wake amplitude, and the mean number of steps."""
     states, vectors, scale = _decision_problems(120)
-    errors, steps = [], []
+    errors, counts = [], []
     for z0, k in zip(states, vectors, strict=True):
         y = z0.copy()
-        steps.append(advance_etd(y, k, 50.0, DEFAULT_STEP_PHASE))
+        counts.append(advance_etd(y, k, 50.0, step_phase))
         ref = _reference(z0, k, 50.0)
         errors.append(scale * 2.0 * math.hypot(y[0] - ref[0], y[1] - ref[1]))
-        assert y[2] == pytest.approx(ref[2], rel=1e-3)  # wake amplitude (measured ≤ 5.4e-4)
+        assert y[2] == pytest.approx(ref[2], rel=2e-3)
     errors = np.array(errors)
-    assert errors.mean() < 5e-5
-    assert errors.max() < 5e-4
-    assert 10 < np.mean(steps) < 40
+    assert errors.mean() < mean_error
+    assert errors.max() < max_error
+    assert steps[0] < np.mean(counts) < steps[1]
 
 
 def test_step_count_follows_the_detuning_and_the_wake() -> None:
@@ -128,7 +135,7 @@ def test_step_count_follows_the_detuning_and_the_wake() -> None:
     k[0] = 0.0
     b_free = math.sqrt(k[5] / k[6])
     assert etd_step_count(0.0, 0.0, b_free, 0.0, k, 50.0, 0.75) == math.ceil(
-        50 * 0.5 * 0.32 / 0.75)
+        50 * 0.32 / WAKE_STEP)
 
 
 def test_a_blow_up_is_reported_and_leaves_the_state() -> None:

@@ -100,13 +100,15 @@ class WindScenario:
 
 
 @numba.njit(cache=True)
-def _ar1(x0: float, decay: NDArray, kicks: NDArray) -> NDArray[np.float64]:
-    """``x_0 = x0``, ``x_i = decay_{i-1} x_{i-1} + kicks_{i-1}`` (exact OU transitions)."""
-    x = np.empty(decay.shape[0] + 1)
-    x[0] = x0
-    for i in range(decay.shape[0]):
-        x[i + 1] = x[i] * decay[i] + kicks[i]
-    return x
+def _ar1(x0: NDArray, decay: NDArray, kicks: NDArray, out: NDArray) -> None:
+    """Row ``j``: ``x_0 = x0_j``, ``x_i = decay_{i-1} x_{i-1} + kicks_{j,i-1}`` (exact OU
+    transitions), into ``out`` (shape ``(J, m)``)."""
+    for j in range(out.shape[0]):
+        x = x0[j]
+        out[j, 0] = x
+        for i in range(decay.shape[0]):
+            x = x * decay[i] + kicks[j, i]
+            out[j, i + 1] = x
 
 
 def _checked_times(times: ArrayLike) -> NDArray[np.float64]:
@@ -162,11 +164,10 @@ def sample_winds(scenario: WindScenario, times: ArrayLike, rngs: Sequence[np.ran
     elif s.kind == "ou":
         decay = np.exp(-np.diff(t) / s.correlation_time)
         spread = s.std * np.sqrt(1.0 - decay ** 2)
-        for j, rng in enumerate(rngs):
-            first = rng.standard_normal()  # the stationary start, drawn even when continuing
-            x0 = s.std * first if initial is None else float(initial[j])
-            kicks = spread * rng.standard_normal(len(t) - 1)
-            out[j] = _ar1(x0, decay, kicks)
+        # per history: the stationary start (drawn even when continuing), then the kicks
+        draws = np.stack([rng.standard_normal(len(t)) for rng in rngs])
+        x0 = s.std * draws[:, 0] if initial is None else np.asarray(initial, dtype=float)
+        _ar1(x0, decay, spread * draws[:, 1:], out)
         np.exp(out, out=out)
         out *= s.speed
     elif s.kind == "gusts":

@@ -34,7 +34,9 @@ wind:
   std: 0.03                     # std of log u (3 %)
   correlation_time: 2000.0      # tau (40 decisions)
 integrator:
-  rtol: 1.0e-4                  # slow flow (Rosenbrock)
+  method: etd                   # slow flow: etd (ETDRK4, beat exact) | rosenbrock (adaptive)
+  step_phase: 1.0               # etd: largest turn (rad) of the fastest rate per step
+  rtol: 1.0e-4                  # rosenbrock tolerances
   atol: 1.0e-8
   steps_per_period: 20          # ROM (Lawson)
   precision: float64            # ROM vector envs: float64 | float32

@@ -22,7 +22,7 @@ from vivgym.config import load_parameter_set, with_override
 from vivgym.errors import ConfigError
 from vivgym.expressions import evaluate_number
 from vivgym.params import System
-from vivgym.physics.slow_etd import DEFAULT_STEP_PHASE
+from vivgym.physics.slow_etd import DEFAULT_STEP_PHASE, MAX_STEP_PHASE
 from vivgym.wind import WindScenario
 
 __all__ = [
@@ -206,7 +206,7 @@ class IntegratorSettings:
         (:mod:`vivgym.physics.slow_etd`, fast) or the adaptive A-stable Rosenbrock method
         (:func:`~vivgym.physics.slow_integrator.advance_wake_frame`, error-controlled).
     step_phase : float
-        ETDRK4: largest turn (rad) of the flow's fastest rate per step, in ``(0, 2]``.
+        ETDRK4: largest turn (rad) of the flow's fastest turning rate per step, in ``(0, 2]``.
     rtol, atol : float
         Tolerances of the Rosenbrock method.
     steps_per_period : int
@@ -229,7 +229,7 @@ class IntegratorSettings:
         if not isinstance(spp, int) or isinstance(spp, bool) or spp < 8:
             raise ConfigError(f"{key}.steps_per_period: must be an integer >= 8, got {spp!r}")
         return cls(method=_choice(d["method"], f"{key}.method", ("etd", "rosenbrock")),
-                   step_phase=_number(d["step_phase"], f"{key}.step_phase", 0.0, 2.0,
+                   step_phase=_number(d["step_phase"], f"{key}.step_phase", 0.0, MAX_STEP_PHASE,
                                       low_open=True),
                    rtol=_number(d["rtol"], f"{key}.rtol", 1e-13, 1e-2),
                    atol=_number(d["atol"], f"{key}.atol", 1e-16, 1e-2),

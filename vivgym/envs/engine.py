@@ -185,12 +185,14 @@ class Engine:
         cfg = self.config
         horizon = cfg.episode_steps + 1
         times = cfg.decision_interval * np.arange(horizon)
-        self.wind[:horizon, rows] = sample_winds(cfg.wind, times, [rngs[i] for i in rows]).T
-        for i in rows:
-            rng = rngs[i]
-            self.noise[:horizon, i] = rng.standard_normal(horizon)
-            self.phase[i] = rng.uniform(0.0, 2.0 * math.pi)
-            self.filled[i] = horizon
+        generators = [rngs[i] for i in rows]
+        self.wind[:horizon, rows] = sample_winds(cfg.wind, times, generators).T
+        noise = np.empty((len(rows), horizon))
+        for j, rng in enumerate(generators):  # each generator: wind, then noise, then phase
+            noise[j] = rng.standard_normal(horizon)
+            self.phase[rows[j]] = 2.0 * math.pi * rng.random()  # = rng.uniform(0, 2π)
+        self.noise[:horizon, rows] = noise.T
+        self.filled[rows] = horizon
         self.steps[rows] = 0
         self.settings[rows] = self.nominal_settings
         self.change[rows] = 0.0

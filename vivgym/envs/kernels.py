@@ -53,15 +53,40 @@ SETUP_SIZE = 24
 
 
 @numba.njit(cache=True, inline="always")
+def _moved(s: float, a: float, setup: NDArray) -> float:
+    """Actuator: one normalised setting ``s`` after action ``a`` (rate-limited move towards
+    the target ``a``, or increment ``r a`` against the end stops)."""
+    r = setup[S_RATE]
+    if setup[S_INCREMENT] > 0.0:
+        return min(1.0, max(-1.0, s + r * a))
+    return s + min(r, max(-r, a - s))
+
+
+@numba.njit(cache=True, inline="always")
+def _stiffness(k_nominal: float, s_f: float, setup: NDArray) -> float:
+    """``k_p = k_nom (1 + δ s_f)²``."""
+    stretch = 1.0 + setup[S_DELTA] * s_f
+    return k_nominal * stretch * stretch
+
+
+@numba.njit(cache=True, inline="always")
+def _damping(c_unit: float, s_c: float, setup: NDArray) -> float:
+    """``c_p = c_unit (c_min + (c_max − c_min)(s_c + 1)/2)``."""
+    return c_unit * (setup[S_CMIN] + (setup[S_CMAX] - setup[S_CMIN]) * 0.5 * (s_c + 1.0))
+
+
+@numba.njit(cache=True, inline="always")
+def _pair(setup: NDArray, p: int) -> int:
+    """Column of absorber ``p``'s frequency setting (its damping setting is the next)."""
+    return 0 if setup[S_SHARED] > 0.0 else 2 * p
+
+
+@numba.njit(cache=True, inline="always")
 def _move(settings: NDArray, action: NDArray, change: NDArray, setup: NDArray, i: int) -> None:
     """Actuator: rate-limited move of copy ``i``'s settings towards/along its action."""
-    r = setup[S_RATE]
     for j in range(settings.shape[1]):
         s = settings[i, j]
-        if setup[S_INCREMENT] > 0.0:
-            new = min(1.0, max(-1.0, s + r * action[i, j]))
-        else:
-            new = s + min(r, max(-r, action[i, j] - s))
+        new = _moved(s, action[i, j], setup)
         change[i, j] = new - s
         settings[i, j] = new
 
@@ -69,26 +94,31 @@ def _move(settings: NDArray, action: NDArray, change: NDArray, setup: NDArray, i
 @numba.njit(cache=True, inline="always")
 def _absorbers(settings: NDArray, k_nominal: NDArray, c_unit: NDArray, k: NDArray, c: NDArray,
                setup: NDArray, i: int) -> None:
-    """Settings → ``k_p = k_nom (1 + δ s_f)²``, ``c_p = c_unit (c_min + (c_max − c_min)
-    (s_c + 1)/2)`` of copy ``i``."""
+    """Settings → ``k_p``, ``c_p`` of copy ``i``."""
     for p in range(k.shape[1]):
-        pair = 0 if setup[S_SHARED] > 0.0 else 2 * p
-        stretch = 1.0 + setup[S_DELTA] * settings[i, pair]
-        k[i, p] = k_nominal[p] * stretch * stretch
-        c[i, p] = c_unit[p] * (setup[S_CMIN] + (setup[S_CMAX] - setup[S_CMIN]) * 0.5
-                               * (settings[i, pair + 1] + 1.0))
+        pair = _pair(setup, p)
+        k[i, p] = _stiffness(k_nominal[p], settings[i, pair], setup)
+        c[i, p] = _damping(c_unit[p], settings[i, pair + 1], setup)
+
+
+@numba.njit(cache=True, inline="always")
+def _flow_terms(omega_s: float, u: float, setup: NDArray) -> tuple[float, float]:
+    """Damping and lift gain of the flow at speed ``u`` (stall damping ``∝ scale/ω̄_s``, lift
+    ``∝ scale``, ``scale = u²`` if the lift scales with speed, else 1)."""
+    scale = u * u if setup[S_LIFT_SCALES] > 0.0 else 1.0
+    return (flow_damping(setup[S_STRUCTURAL], setup[S_STALL] * scale, omega_s),
+            setup[S_LIFT] * scale)
 
 
 @numba.njit(cache=True, inline="always")
 def _flow(params: NDArray, base: NDArray, k: NDArray, c: NDArray, omega_s: float,
           u: float, setup: NDArray, i: int) -> None:
-    """Copy ``i``'s ROM parameters: ``base`` with its absorbers and the flow at speed ``u``
-    (stall damping ``∝ scale/ω̄_s``, lift ``∝ scale``, ``scale = u²`` if lift scales)."""
-    scale = u * u if setup[S_LIFT_SCALES] > 0.0 else 1.0
+    """Copy ``i``'s ROM parameters: ``base`` with its absorbers and the flow at speed ``u``."""
+    damping, lift = _flow_terms(omega_s, u, setup)
     for j in range(params.shape[1]):
         params[i, j] = base[j]
-    params[i, 1] = flow_damping(setup[S_STRUCTURAL], setup[S_STALL] * scale, omega_s)
-    params[i, 4] = setup[S_LIFT] * scale
+    params[i, 1] = damping
+    params[i, 4] = lift
     params[i, 5] = omega_s
     for p in range(k.shape[1]):
         params[i, HEAD + 5 * p + 2] = k[i, p]
@@ -96,11 +126,10 @@ def _flow(params: NDArray, base: NDArray, k: NDArray, c: NDArray, omega_s: float
 
 
 @numba.njit(cache=True, inline="always")
-def _measured(wind: NDArray, noise: NDArray, steps: NDArray, setup: NDArray, i: int) -> float:
-    """``ω_meas/ω_ref`` of copy ``i``: the wind of its next interval with relative sensor noise
-    ``frequency_noise · N(0, 1)``."""
-    n = steps[i]
-    return wind[n, i] * (1.0 + setup[S_NOISE] * noise[n, i])
+def _measured(wind: float, noise: float, setup: NDArray) -> float:
+    """``ω_meas/ω_ref``: the wind ``u`` of the next interval with relative sensor noise
+    ``frequency_noise · N(0, 1)`` (``noise`` is the standard normal draw)."""
+    return wind * (1.0 + setup[S_NOISE] * noise)
 
 
 @numba.njit(cache=True)
@@ -108,58 +137,67 @@ def measured_frequencies(wind: NDArray, noise: NDArray, steps: NDArray, setup: N
                          out: NDArray) -> None:
     """``ω_meas/ω_ref`` of every copy (what the frequency sensor reads) into ``out``."""
     for i in range(out.shape[0]):
-        out[i] = _measured(wind, noise, steps, setup, i)
+        n = steps[i]
+        out[i] = _measured(wind[n, i], noise[n, i], setup)
 
 
 @numba.njit(cache=True, inline="always")
-def _sensors(amplitude: NDArray, settings: NDArray, wind: NDArray, noise: NDArray,
-             steps: NDArray, obs: NDArray, setup: NDArray, i: int) -> None:
-    """Sensor observation of copy ``i``: ``A/a_ref`` (≤ limit), measured frequency of the next
-    interval (in ``[−1, 1]``), settings."""
-    obs[i, 0] = min(setup[S_LIMIT], max(0.0, amplitude[i] / setup[S_AREF]))
-    measured = _measured(wind, noise, steps, setup, i)
-    obs[i, 1] = min(1.0, max(-1.0, (measured - 1.0) / setup[S_FRANGE]))
-    for j in range(settings.shape[1]):
-        obs[i, 2 + j] = settings[i, j]
+def _sensor_readings(amplitude: float, wind: float, noise: float, setup: NDArray
+                     ) -> tuple[float, float]:
+    """The first two observations: ``A/a_ref`` (≤ limit) and the measured frequency of the
+    next interval, ``(ω_meas/ω_ref − 1)/frequency_range`` in ``[−1, 1]``."""
+    relative = min(setup[S_LIMIT], max(0.0, amplitude / setup[S_AREF]))
+    measured = _measured(wind, noise, setup)
+    return relative, min(1.0, max(-1.0, (measured - 1.0) / setup[S_FRANGE]))
+
+
+@numba.njit(cache=True, inline="always")
+def _reward_terms(amplitude: float, effort: float, ok: bool, setup: NDArray
+                  ) -> tuple[float, float, bool]:
+    """``(−w_a A/a_ref, −w_e mean(Δs²), terminated)`` from the amplitude and the mean squared
+    change of the settings; on failure or overflow (which terminate) the amplitude is charged
+    at the limit."""
+    relative = amplitude / setup[S_AREF]
+    over = relative > setup[S_LIMIT] or not ok
+    if over:
+        relative = setup[S_LIMIT]
+    return -setup[S_W_AMPLITUDE] * relative, -setup[S_W_EFFORT] * effort, over
 
 
 @numba.njit(cache=True, inline="always")
 def _score(amplitude: NDArray, change: NDArray, status: NDArray, terms: NDArray,
            reward: NDArray, terminated: NDArray, setup: NDArray, i: int) -> None:
-    """Reward terms of copy ``i``: ``−w_a A/a_ref`` (charged at the limit on failure or
-    overflow, which terminate) and ``−w_e mean(Δs²)``."""
-    relative = amplitude[i] / setup[S_AREF]
-    over = relative > setup[S_LIMIT] or status[i] != OK
-    if over:
-        relative = setup[S_LIMIT]
+    """Reward terms, reward and termination of copy ``i``."""
     effort = 0.0
     for j in range(change.shape[1]):
         effort += change[i, j] * change[i, j]
-    terms[i, 0] = -setup[S_W_AMPLITUDE] * relative
-    terms[i, 1] = -setup[S_W_EFFORT] * effort / change.shape[1]
-    reward[i] = terms[i, 0] + terms[i, 1]
+    term_a, term_e, over = _reward_terms(amplitude[i], effort / change.shape[1],
+                                         status[i] == OK, setup)
+    terms[i, 0] = term_a
+    terms[i, 1] = term_e
+    reward[i] = term_a + term_e
     terminated[i] = over
 
 
 @numba.njit(cache=True, inline="always")
 def _advance_slow(z: NDArray, h: NDArray, params: NDArray, omega_y: NDArray, duration: float,
-                  status: NDArray, setup: NDArray, i: int) -> None:
+                  status: NDArray, setup: NDArray, coefficients: NDArray, i: int) -> None:
     """Slow flow of copy ``i`` over ``duration`` (state left at its last finite value), by
-    ETDRK4 in pieces of at most ``T`` (its step count follows the state) or by Rosenbrock."""
+    ETDRK4 in pieces of at most ``10 T`` (its step count follows the state) or by Rosenbrock.
+    ``coefficients``: scratch of length ``SLOW_HEAD``."""
     w = branch_frequency(params[i], int(setup[S_BRANCH]), omega_y[i])
     if not math.isfinite(w) or w <= 0.0:
         status[i] = NO_MODE
         return
     omega_y[i] = w
-    coefficients = np.empty(SLOW_HEAD)
     slow_vector_from_rom(params[i], w, 0.0, coefficients)
     if setup[S_ETD] > 0.0:
-        pieces = max(1, math.ceil(duration / setup[S_T] - 1e-9))
-        status[i] = OK
+        pieces = max(1, math.ceil(duration / (10.0 * setup[S_T]) - 1e-9))
         for _ in range(pieces):  # z[i] is left unchanged by a failed piece
             if advance_etd(z[i], coefficients, duration / pieces, setup[S_STEP_PHASE]) < 0:
                 status[i] = NOT_FINITE
                 return
+        status[i] = OK
         return
     y = z[i].copy()
     h_next = advance_wake_frame(y, coefficients, duration, setup[S_RTOL], setup[S_ATOL], h[i])
@@ -215,9 +253,15 @@ def configure(params: NDArray, base: NDArray, settings: NDArray, k_nominal: NDAr
 @numba.njit(cache=True)
 def observe_sensors(amplitude: NDArray, settings: NDArray, wind: NDArray, noise: NDArray,
                     steps: NDArray, obs: NDArray, setup: NDArray) -> None:
-    """Sensor observations of every copy into ``obs`` (its first ``2 + m`` columns)."""
+    """Sensor observations of every copy into ``obs`` (its first ``2 + m`` columns): the
+    readings, then the settings."""
     for i in range(amplitude.shape[0]):
-        _sensors(amplitude, settings, wind, noise, steps, obs, setup, i)
+        n = steps[i]
+        relative, frequency = _sensor_readings(amplitude[i], wind[n, i], noise[n, i], setup)
+        obs[i, 0] = relative
+        obs[i, 1] = frequency
+        for j in range(settings.shape[1]):
+            obs[i, 2 + j] = settings[i, j]
 
 
 @numba.njit(cache=True)
@@ -232,8 +276,9 @@ def score(amplitude: NDArray, change: NDArray, status: NDArray, terms: NDArray,
 def slow_settle(z: NDArray, h: NDArray, params: NDArray, omega_y: NDArray, rows: NDArray,
                 duration: float, status: NDArray, setup: NDArray) -> None:
     """Advance the slow state of copies ``rows`` by ``duration`` (warm-up)."""
+    coefficients = np.empty(SLOW_HEAD)
     for i in rows:
-        _advance_slow(z, h, params, omega_y, duration, status, setup, i)
+        _advance_slow(z, h, params, omega_y, duration, status, setup, coefficients, i)
 
 
 @numba.njit(cache=True, parallel=True)
@@ -242,7 +287,8 @@ def slow_settle_parallel(z: NDArray, h: NDArray, params: NDArray, omega_y: NDArr
                          setup: NDArray) -> None:
     """:func:`slow_settle` with the copies spread over threads."""
     for j in numba.prange(rows.shape[0]):
-        _advance_slow(z, h, params, omega_y, duration, status, setup, rows[j])
+        coefficients = np.empty(SLOW_HEAD)
+        _advance_slow(z, h, params, omega_y, duration, status, setup, coefficients, rows[j])
 
 
 @numba.njit(cache=True)
@@ -253,21 +299,25 @@ def track_frequencies(params: NDArray, branch: int, omega_y: NDArray) -> None:
 
 
 @numba.njit(cache=True, inline="always")
-def _slow_decision_one(settings: NDArray, action: NDArray, change: NDArray, k_nominal: NDArray,
-                       c_unit: NDArray, k: NDArray, c: NDArray, params: NDArray, base: NDArray,
-                       wind: NDArray, noise: NDArray, steps: NDArray, omega_s: NDArray,
-                       omega_y: NDArray, z: NDArray, h: NDArray, amplitude: NDArray,
-                       status: NDArray, terms: NDArray, reward: NDArray,
-                       terminated: NDArray, setup: NDArray, i: int) -> None:
-    _move(settings, action, change, setup, i)
-    _absorbers(settings, k_nominal, c_unit, k, c, setup, i)
-    u = wind[steps[i], i]
-    omega_s[i] = u * setup[S_OMEGA_REF]
-    _flow(params, base, k, c, omega_s[i], u, setup, i)
-    _advance_slow(z, h, params, omega_y, setup[S_T], status, setup, i)
-    amplitude[i] = setup[S_SENSOR_GAIN] * 2.0 * math.hypot(z[i, 0], z[i, 1])
-    steps[i] += 1
-    _score(amplitude, change, status, terms, reward, terminated, setup, i)
+def _slow_decisions(settings: NDArray, action: NDArray, change: NDArray, k_nominal: NDArray,
+                    c_unit: NDArray, k: NDArray, c: NDArray, params: NDArray, base: NDArray,
+                    wind: NDArray, noise: NDArray, steps: NDArray, omega_s: NDArray,
+                    omega_y: NDArray, z: NDArray, h: NDArray, amplitude: NDArray,
+                    status: NDArray, terms: NDArray, reward: NDArray,
+                    terminated: NDArray, setup: NDArray, lo: int, hi: int) -> None:
+    """A decision of copies ``lo … hi−1``: actuator, absorbers, flow, integration over ``T``,
+    sensor amplitude, reward."""
+    coefficients = np.empty(SLOW_HEAD)  # one scratch for the rows (not one per copy)
+    for i in range(lo, hi):
+        _move(settings, action, change, setup, i)
+        _absorbers(settings, k_nominal, c_unit, k, c, setup, i)
+        u = wind[steps[i], i]
+        omega_s[i] = u * setup[S_OMEGA_REF]
+        _flow(params, base, k, c, omega_s[i], u, setup, i)
+        _advance_slow(z, h, params, omega_y, setup[S_T], status, setup, coefficients, i)
+        amplitude[i] = setup[S_SENSOR_GAIN] * 2.0 * math.hypot(z[i, 0], z[i, 1])
+        steps[i] += 1
+        _score(amplitude, change, status, terms, reward, terminated, setup, i)
 
 
 @numba.njit(cache=True)
@@ -277,12 +327,14 @@ def slow_decision(settings: NDArray, action: NDArray, change: NDArray, k_nominal
                   omega_y: NDArray, z: NDArray, h: NDArray, amplitude: NDArray,
                   status: NDArray, terms: NDArray, reward: NDArray,
                   terminated: NDArray, setup: NDArray) -> None:
-    """One whole decision of every copy on the slow flow: actuator, absorbers, flow,
-    integration over ``T``, reward (serial loop)."""
-    for i in range(z.shape[0]):
-        _slow_decision_one(settings, action, change, k_nominal, c_unit, k, c, params, base,
-                           wind, noise, steps, omega_s, omega_y, z, h, amplitude, status,
-                           terms, reward, terminated, setup, i)
+    """One whole decision of every copy on the slow flow (serial)."""
+    _slow_decisions(settings, action, change, k_nominal, c_unit, k, c, params, base, wind,
+                    noise, steps, omega_s, omega_y, z, h, amplitude, status, terms, reward,
+                    terminated, setup, 0, z.shape[0])
+
+
+_CHUNK = 32
+"""Copies per task of the parallel kernels."""
 
 
 @numba.njit(cache=True, parallel=True)
@@ -293,11 +345,13 @@ def slow_decision_parallel(settings: NDArray, action: NDArray, change: NDArray,
                            h: NDArray, amplitude: NDArray, status: NDArray,
                            terms: NDArray, reward: NDArray, terminated: NDArray,
                            setup: NDArray) -> None:
-    """:func:`slow_decision` with the copies spread over threads."""
-    for i in numba.prange(z.shape[0]):
-        _slow_decision_one(settings, action, change, k_nominal, c_unit, k, c, params, base,
-                           wind, noise, steps, omega_s, omega_y, z, h, amplitude, status,
-                           terms, reward, terminated, setup, i)
+    """:func:`slow_decision` with the copies spread over threads (chunks of ``_CHUNK``)."""
+    batch = z.shape[0]
+    for chunk in numba.prange((batch + _CHUNK - 1) // _CHUNK):
+        lo = chunk * _CHUNK
+        _slow_decisions(settings, action, change, k_nominal, c_unit, k, c, params, base,
+                        wind, noise, steps, omega_s, omega_y, z, h, amplitude, status, terms,
+                        reward, terminated, setup, lo, min(batch, lo + _CHUNK))
 
 
 @numba.njit(cache=True)

@@ -11,15 +11,18 @@ with the classical Runge–Kutta weights (the same scheme with ``L = 0``). The b
 cable, which an ordinary integrator must follow turn by turn at its full amplitude, is then
 exact; only the much smaller nonlinear and coupling terms are sampled.
 
-Steps are equal within a call. Their number follows the fastest rate of the flow,
+Steps are equal within a call. Their number follows the fastest turning rate of the flow,
 ``ν = |Δ| + 3 k2 a² + 2 k7 a/b`` (``a = |Ã|``, ``b = |B|``: the beat and the amplitude-dependent
-turning rates) or half the wake's local relaxation rate ``k4 |C_L0² − 12 r b²|`` (at least
-``ω̄_s G C_L0²/2``), so that each step turns the state by at most ``step_phase`` radians:
-``n = ⌈duration · ν / step_phase⌉``. The rate is evaluated at both ends; if the end state
-asks for more than 25 % more steps, the call is repeated from its start with those steps.
-With the default 0.75 rad the error of a decision of the environments' default scenario is
-about 2e-5 of the reference amplitude on average and below 3e-4 (``tests/test_slow_etd.py``
-measures it against DOP853).
+turning rates), so that each step turns the state by at most ``step_phase`` radians, and the
+wake's local relaxation rate ``k4 max(2 C_L0², |C_L0² − 12 r b²|)``, so that its product with
+the step stays below :data:`WAKE_STEP`:
+``n = ⌈duration · max(ν/step_phase, relaxation/WAKE_STEP)⌉``. The rates are evaluated at both
+ends; if the end state asks for more than 25 % more steps, the call is repeated from its start
+with those steps.
+With the default 1 rad (about six steps per turn) the error of a random-action decision of the
+default scenario is about 5e-5 of the reference amplitude on average and at most about 1.2e-3, with
+about 16 steps; 0.5 rad gives 6e-6 and 6e-5 with 28 (``tests/test_slow_etd.py`` measures it
+against Dormand–Prince at rtol 1e-11).
 """
 
 from __future__ import annotations
@@ -31,10 +34,18 @@ import numba
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["DEFAULT_STEP_PHASE", "advance_etd", "etd_coefficients", "etd_step_count"]
+__all__ = ["DEFAULT_STEP_PHASE", "MAX_STEP_PHASE", "WAKE_STEP", "advance_etd", "etd_coefficients",
+           "etd_step_count"]
 
-DEFAULT_STEP_PHASE = 0.75
+DEFAULT_STEP_PHASE = 1.0
 """Largest turn (rad) of the fastest slow-flow rate per step."""
+
+MAX_STEP_PHASE = 2.0
+"""Largest ``step_phase`` accepted (about three steps per turn)."""
+
+WAKE_STEP = 1.5
+"""Largest ``h ·`` (wake relaxation rate) per step: the wake amplitude is stepped with the
+classical Runge–Kutta weights, whose stability limit on a decay is 2.78."""
 
 _TAYLOR_RADIUS = 0.25
 """Below it the φ functions are summed as series (11 and 13 terms reach round-off)."""
@@ -78,22 +89,25 @@ def etd_coefficients(z: complex) -> tuple[complex, complex, complex, complex, co
 
 
 @numba.njit(cache=True)
-def _rate(ar: float, ai: float, br: float, bi: float, k: NDArray) -> float:
-    """The fastest rate ``ν`` of the flow at ``(Ã, B)`` (module docstring)."""
+def _rates(ar: float, ai: float, br: float, bi: float, k: NDArray) -> tuple[float, float]:
+    """The turning rate ``ν`` of the flow at ``(Ã, B)`` and the wake's local relaxation rate
+    (module docstring)."""
     a2 = ar * ar + ai * ai
     b2 = br * br + bi * bi
     a = math.sqrt(a2)
     b = math.sqrt(b2)
     turning = abs(k[0]) + 3.0 * k[2] * a2 + (2.0 * k[7] * a / b if b > 0.0 else 0.0)
-    wake = 0.5 * k[4] * max(2.0 * k[5], abs(k[5] - 3.0 * k[6] * b2))
-    return max(turning, wake)
+    relaxation = k[4] * max(2.0 * k[5], abs(k[5] - 3.0 * k[6] * b2))
+    return turning, relaxation
 
 
 @numba.njit(cache=True)
 def etd_step_count(ar: float, ai: float, br: float, bi: float, k: NDArray, duration: float,
                    step_phase: float) -> int:
-    """Equal steps ``n = ⌈duration · ν/step_phase⌉`` (at least 2) for the state ``(Ã, B)``."""
-    steps = duration * _rate(ar, ai, br, bi, k) / step_phase
+    """Equal steps for the state ``(Ã, B)`` (at least 2):
+    ``n = ⌈duration · max(ν/step_phase, relaxation/WAKE_STEP)⌉``."""
+    turning, relaxation = _rates(ar, ai, br, bi, k)
+    steps = duration * max(turning / step_phase, relaxation / WAKE_STEP)
     if not steps < MAX_STEPS:  # also a NaN
         return MAX_STEPS
     return max(2, math.ceil(steps))

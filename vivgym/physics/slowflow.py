@@ -269,8 +269,9 @@ def _frequency_function(p: NDArray, lam: float) -> tuple[float, float]:
         if k > 0.0:
             pole = k * p[base + 1]
             weight = k * p[base] * p[base]
-            f -= weight * lam / (pole - lam)
-            df -= weight * pole / ((pole - lam) * (pole - lam))
+            inverse = 1.0 / (pole - lam)
+            f -= weight * lam * inverse
+            df -= weight * pole * inverse * inverse
     return f, df
 
 
