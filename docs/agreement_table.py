@@ -1,6 +1,6 @@
 """Regenerate the backend-agreement table of ``docs/validation.md``.
 
-Run: ``python docs/agreement_table.py`` (about two minutes on 2 cores). Replaces the block
+Run: ``python docs/agreement_table.py`` (about ten seconds on 2 cores). Replaces the block
 between ``<!-- backend-table:start -->`` and ``<!-- backend-table:end -->``.
 """
 

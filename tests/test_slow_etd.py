@@ -20,6 +20,7 @@ from vivgym.physics.slow_etd import (
     advance_etd,
     etd_coefficients,
     etd_step_count,
+    settle_tail,
 )
 from vivgym.physics.slow_integrator import integrate_slow_flow
 from vivgym.physics.slowflow import SLOW_HEAD, slow_vector_from_rom
@@ -148,3 +149,41 @@ def test_a_blow_up_is_reported_and_leaves_the_state() -> None:
     np.testing.assert_array_equal(y, before)
     y = np.array([np.nan, 0.0, 0.1])
     assert advance_etd(y, vectors[0], 50.0, DEFAULT_STEP_PHASE) == -1
+
+
+def test_the_linearised_tail_of_a_warm_up_matches_a_tight_integration() -> None:
+    """Warm-ups (5000 from rest, nominal absorbers) at twelve seeded winds: finished by the
+    linearised flow once settled (settle_tail, which applies in most of them), they agree
+    with Dormand–Prince at rtol 1e-11 to 2e-5 of the cable amplitude."""
+    env = gym.make(SLOW).unwrapped
+    engine = env.engine
+    applied = 0
+    for seed in range(12):
+        env.reset(seed=seed)
+        k = np.empty(SLOW_HEAD)
+        slow_vector_from_rom(engine.params[0], engine.omega_y[0], 0.0, k)
+        start = np.array([0.0, 0.0, 0.5 * engine.free_wake])
+        ref = _reference(start, k, 5000.0)
+        y = start.copy()
+        tail = False
+        for piece in range(10):
+            assert advance_etd(y, k, 500.0, DEFAULT_STEP_PHASE) > 0
+            if piece < 9 and settle_tail(y, k, 500.0 * (9 - piece)):
+                tail = True
+                break
+        a_ref = math.hypot(ref[0], ref[1])
+        error = math.hypot(y[0] - ref[0], y[1] - ref[1]) / a_ref
+        # settled copies: the tail is exact to its quadratic remainder; the others (slowly
+        # settling near lock-in) carry ETDRK4's error over 5000 (measured up to 2.2e-4)
+        assert error < (2e-5 if tail else 5e-4)
+        assert y[2] == pytest.approx(ref[2], rel=1e-5)
+        applied += tail
+    assert applied >= 9
+
+
+def test_no_tail_away_from_a_steady_state() -> None:
+    _, vectors, _ = _decision_problems(1)
+    y = np.array([0.0, 0.0, 0.05])  # from rest, far from the steady state
+    before = y.copy()
+    assert not settle_tail(y, vectors[0], 1000.0)
+    np.testing.assert_array_equal(y, before)

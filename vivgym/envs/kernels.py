@@ -21,7 +21,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from vivgym.physics.rom import HEAD, flow_damping
-from vivgym.physics.slow_etd import advance_etd
+from vivgym.physics.slow_etd import advance_etd_batch, settle_tail
 from vivgym.physics.slow_integrator import advance_wake_frame
 from vivgym.physics.slowflow import SLOW_HEAD, branch_frequency, slow_vector_from_rom
 
@@ -180,38 +180,83 @@ def _score(amplitude: NDArray, change: NDArray, status: NDArray, terms: NDArray,
 
 
 @numba.njit(cache=True, inline="always")
-def _advance_slow(z: NDArray, h: NDArray, params: NDArray, omega_y: NDArray, duration: float,
-                  status: NDArray, setup: NDArray, coefficients: NDArray, i: int) -> None:
-    """Slow flow of copy ``i`` over ``duration`` (state left at its last finite value), by
-    ETDRK4 in pieces of at most ``10 T`` (its step count follows the state) or by Rosenbrock.
-    ``coefficients``: scratch of length ``SLOW_HEAD``."""
+def _slow_coefficients(params: NDArray, omega_y: NDArray, status: NDArray, setup: NDArray,
+                       out: NDArray, i: int) -> None:
+    """Copy ``i``'s structural frequency (followed by branch) and slow-flow coefficients
+    (into ``out``); status ``OK``, or ``NO_MODE`` if the mode is lost."""
     w = branch_frequency(params[i], int(setup[S_BRANCH]), omega_y[i])
     if not math.isfinite(w) or w <= 0.0:
         status[i] = NO_MODE
         return
     omega_y[i] = w
-    slow_vector_from_rom(params[i], w, 0.0, coefficients)
+    slow_vector_from_rom(params[i], w, 0.0, out)
+    status[i] = OK
+
+
+@numba.njit(cache=True, inline="always")
+def _integrate_slow(z: NDArray, h: NDArray, slow_k: NDArray, status: NDArray, duration: float,
+                    setup: NDArray) -> None:
+    """Advance the slow states ``z`` (rows of status ``OK``) by ``duration``: ETDRK4 in
+    pieces of at most ``10 T``, the copies side by side (:func:`advance_etd_batch`), each
+    copy finished by its linearised flow once it has settled close to a stable steady state
+    (:func:`settle_tail`, warm-ups); or the Rosenbrock method copy by copy. A failed copy
+    keeps its last finite state."""
+    live = np.flatnonzero(status == OK)
     if setup[S_ETD] > 0.0:
         pieces = max(1, math.ceil(duration / (10.0 * setup[S_T]) - 1e-9))
-        for _ in range(pieces):  # z[i] is left unchanged by a failed piece
-            if advance_etd(z[i], coefficients, duration / pieces, setup[S_STEP_PHASE]) < 0:
-                status[i] = NOT_FINITE
-                return
-        status[i] = OK
+        taken = np.empty(z.shape[0], dtype=np.int64)
+        going = np.ones(z.shape[0], dtype=np.bool_)
+        for piece in range(pieces):
+            advance_etd_batch(z, slow_k, live, duration / pieces, setup[S_STEP_PHASE], taken)
+            remaining = duration * (pieces - 1 - piece) / pieces
+            for i in live:
+                if taken[i] < 0:
+                    status[i] = NOT_FINITE
+                    going[i] = False
+                elif remaining > 0.0 and settle_tail(z[i], slow_k[i], remaining):
+                    going[i] = False  # settled: the rest by the linearised flow
+            live = live[going[live]]
         return
-    y = z[i].copy()
-    h_next = advance_wake_frame(y, coefficients, duration, setup[S_RTOL], setup[S_ATOL], h[i])
-    if h_next < 0.0:
-        status[i] = UNDERFLOW
-    elif not (math.isfinite(y[0]) and math.isfinite(y[1]) and math.isfinite(y[2])):
-        status[i] = NOT_FINITE
-    else:
-        status[i] = OK
-        z[i, 0], z[i, 1], z[i, 2] = y[0], y[1], y[2]
-        h[i] = h_next
+    for i in live:
+        y = z[i].copy()
+        h_next = advance_wake_frame(y, slow_k[i], duration, setup[S_RTOL], setup[S_ATOL],
+                                    h[i])
+        if h_next < 0.0:
+            status[i] = UNDERFLOW
+        elif not (math.isfinite(y[0]) and math.isfinite(y[1]) and math.isfinite(y[2])):
+            status[i] = NOT_FINITE
+        else:
+            z[i, 0], z[i, 1], z[i, 2] = y[0], y[1], y[2]
+            h[i] = h_next
+
+
+@numba.njit(cache=True, inline="always")
+def _settle_rows(z: NDArray, h: NDArray, params: NDArray, omega_y: NDArray, rows: NDArray,
+                 duration: float, status: NDArray, setup: NDArray) -> None:
+    """Warm-up of copies ``rows``, gathered into local arrays and written back."""
+    count = rows.shape[0]
+    slow_k = np.empty((count, SLOW_HEAD))
+    y = np.empty((count, 3))
+    hh = np.empty(count)
+    st = np.empty(count, dtype=np.int64)
+    for m in range(count):
+        i = rows[m]
+        _slow_coefficients(params, omega_y, status, setup, slow_k[m], i)
+        st[m] = status[i]
+        y[m] = z[i]
+        hh[m] = h[i]
+    _integrate_slow(y, hh, slow_k, st, duration, setup)
+    for m in range(count):
+        i = rows[m]
+        z[i] = y[m]
+        h[i] = hh[m]
+        status[i] = st[m]
 
 
 # --- batch entry points ------------------------------------------------------------------------
+
+_CHUNK = 32
+"""Copies per task of the parallel kernels."""
 
 
 @numba.njit(cache=True)
@@ -276,19 +321,19 @@ def score(amplitude: NDArray, change: NDArray, status: NDArray, terms: NDArray,
 def slow_settle(z: NDArray, h: NDArray, params: NDArray, omega_y: NDArray, rows: NDArray,
                 duration: float, status: NDArray, setup: NDArray) -> None:
     """Advance the slow state of copies ``rows`` by ``duration`` (warm-up)."""
-    coefficients = np.empty(SLOW_HEAD)
-    for i in rows:
-        _advance_slow(z, h, params, omega_y, duration, status, setup, coefficients, i)
+    _settle_rows(z, h, params, omega_y, rows, duration, status, setup)
 
 
 @numba.njit(cache=True, parallel=True)
 def slow_settle_parallel(z: NDArray, h: NDArray, params: NDArray, omega_y: NDArray,
                          rows: NDArray, duration: float, status: NDArray,
                          setup: NDArray) -> None:
-    """:func:`slow_settle` with the copies spread over threads."""
-    for j in numba.prange(rows.shape[0]):
-        coefficients = np.empty(SLOW_HEAD)
-        _advance_slow(z, h, params, omega_y, duration, status, setup, coefficients, rows[j])
+    """:func:`slow_settle` with the copies spread over threads (chunks of ``_CHUNK``)."""
+    count = rows.shape[0]
+    for chunk in numba.prange((count + _CHUNK - 1) // _CHUNK):
+        lo = chunk * _CHUNK
+        _settle_rows(z, h, params, omega_y, rows[lo:min(count, lo + _CHUNK)], duration,
+                     status, setup)
 
 
 @numba.njit(cache=True)
@@ -307,14 +352,16 @@ def _slow_decisions(settings: NDArray, action: NDArray, change: NDArray, k_nomin
                     terminated: NDArray, setup: NDArray, lo: int, hi: int) -> None:
     """A decision of copies ``lo … hi−1``: actuator, absorbers, flow, integration over ``T``,
     sensor amplitude, reward."""
-    coefficients = np.empty(SLOW_HEAD)  # one scratch for the rows (not one per copy)
+    slow_k = np.empty((hi - lo, SLOW_HEAD))
     for i in range(lo, hi):
         _move(settings, action, change, setup, i)
         _absorbers(settings, k_nominal, c_unit, k, c, setup, i)
         u = wind[steps[i], i]
         omega_s[i] = u * setup[S_OMEGA_REF]
         _flow(params, base, k, c, omega_s[i], u, setup, i)
-        _advance_slow(z, h, params, omega_y, setup[S_T], status, setup, coefficients, i)
+        _slow_coefficients(params, omega_y, status, setup, slow_k[i - lo], i)
+    _integrate_slow(z[lo:hi], h[lo:hi], slow_k, status[lo:hi], setup[S_T], setup)
+    for i in range(lo, hi):
         amplitude[i] = setup[S_SENSOR_GAIN] * 2.0 * math.hypot(z[i, 0], z[i, 1])
         steps[i] += 1
         _score(amplitude, change, status, terms, reward, terminated, setup, i)
@@ -331,10 +378,6 @@ def slow_decision(settings: NDArray, action: NDArray, change: NDArray, k_nominal
     _slow_decisions(settings, action, change, k_nominal, c_unit, k, c, params, base, wind,
                     noise, steps, omega_s, omega_y, z, h, amplitude, status, terms, reward,
                     terminated, setup, 0, z.shape[0])
-
-
-_CHUNK = 32
-"""Copies per task of the parallel kernels."""
 
 
 @numba.njit(cache=True, parallel=True)

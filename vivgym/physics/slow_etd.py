@@ -34,8 +34,12 @@ import numba
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["DEFAULT_STEP_PHASE", "MAX_STEP_PHASE", "WAKE_STEP", "advance_etd", "etd_coefficients",
-           "etd_step_count"]
+from vivgym.physics.integrators import expm_batch
+from vivgym.physics.slow_integrator import _solve3, _wake_frame_jacobian
+from vivgym.physics.slowflow import wake_frame_rhs
+
+__all__ = ["DEFAULT_STEP_PHASE", "MAX_STEP_PHASE", "WAKE_STEP", "advance_etd",
+           "advance_etd_batch", "etd_coefficients", "etd_step_count", "settle_tail"]
 
 DEFAULT_STEP_PHASE = 1.0
 """Largest turn (rad) of the fastest slow-flow rate per step."""
@@ -123,49 +127,151 @@ def _remainders(ar: float, ai: float, br: float, bi: float, k2: float, c: float,
     return (c * bi - k2 * a2 * ai, k2 * a2 * ar - c * br, w * br + k7 * ar, w * bi + k7 * ai)
 
 
+STEP_CONSTANTS = 20
+"""Length of a step's constants (:func:`_step_constants`)."""
+
+
+@numba.njit(cache=True, inline="always")
+def _step_constants(k: NDArray, duration: float, n: int, out: NDArray, j: int) -> None:
+    """Constants of ``n`` equal steps over ``duration`` with coefficients ``k``, into column
+    ``j`` of ``out`` (shape ``(STEP_CONSTANTS, lanes)``): the ETDRK4 coefficients scaled by
+    the step, then ``k2, c, k4, C_L0², 4r, k7``, ``h/2``, ``h/6``."""
+    h = duration / n
+    e, e2, q, f1, f2, f3 = etd_coefficients(complex(-k[1], -k[0]) * h)
+    out[0, j], out[1, j], out[2, j], out[3, j] = e.real, e.imag, e2.real, e2.imag
+    out[4, j], out[5, j] = 0.5 * h * q.real, 0.5 * h * q.imag
+    out[6, j], out[7, j] = h * f1.real, h * f1.imag
+    out[8, j], out[9, j] = 2.0 * h * f2.real, 2.0 * h * f2.imag
+    out[10, j], out[11, j] = h * f3.real, h * f3.imag
+    for m in range(6):
+        out[12 + m, j] = k[2 + m]
+    out[18, j], out[19, j] = 0.5 * h, h / 6.0
+
+
+@numba.njit(cache=True, inline="always")
+def _step(ar: float, ai: float, br: float, bi: float, c: NDArray, j: int
+          ) -> tuple[float, float, float, float]:
+    """One ETDRK4 step of ``(Ã, B)`` with the constants in column ``j`` of ``c``."""
+    er, ei, e2r, e2i, qr, qi = c[0, j], c[1, j], c[2, j], c[3, j], c[4, j], c[5, j]
+    f1r, f1i, f2r, f2i, f3r, f3i = c[6, j], c[7, j], c[8, j], c[9, j], c[10, j], c[11, j]
+    k2, cc, g, cl, r4, k7 = c[12, j], c[13, j], c[14, j], c[15, j], c[16, j], c[17, j]
+    half, sixth = c[18, j], c[19, j]
+    n0r, n0i, m0r, m0i = _remainders(ar, ai, br, bi, k2, cc, g, cl, r4, k7)
+    xr = e2r * ar - e2i * ai
+    xi = e2r * ai + e2i * ar
+    s1r = xr + qr * n0r - qi * n0i
+    s1i = xi + qr * n0i + qi * n0r
+    t1r = br + half * m0r
+    t1i = bi + half * m0i
+    n1r, n1i, m1r, m1i = _remainders(s1r, s1i, t1r, t1i, k2, cc, g, cl, r4, k7)
+    s2r = xr + qr * n1r - qi * n1i
+    s2i = xi + qr * n1i + qi * n1r
+    t2r = br + half * m1r
+    t2i = bi + half * m1i
+    n2r, n2i, m2r, m2i = _remainders(s2r, s2i, t2r, t2i, k2, cc, g, cl, r4, k7)
+    dr = 2.0 * n2r - n0r
+    di = 2.0 * n2i - n0i
+    s3r = e2r * s1r - e2i * s1i + qr * dr - qi * di
+    s3i = e2r * s1i + e2i * s1r + qr * di + qi * dr
+    t3r = t1r + half * (2.0 * m2r - m0r)
+    t3i = t1i + half * (2.0 * m2i - m0i)
+    n3r, n3i, m3r, m3i = _remainders(s3r, s3i, t3r, t3i, k2, cc, g, cl, r4, k7)
+    sr = n1r + n2r
+    si = n1i + n2i
+    new_r = (er * ar - ei * ai + f1r * n0r - f1i * n0i + f2r * sr - f2i * si
+             + f3r * n3r - f3i * n3i)
+    new_i = (er * ai + ei * ar + f1r * n0i + f1i * n0r + f2r * si + f2i * sr
+             + f3r * n3i + f3i * n3r)
+    return (new_r, new_i, br + sixth * (m0r + 2.0 * (m1r + m2r) + m3r),
+            bi + sixth * (m0i + 2.0 * (m1i + m2i) + m3i))
+
+
 @numba.njit(cache=True)
 def _etd_run(ar: float, ai: float, br: float, bi: float, k: NDArray, duration: float,
              n: int) -> tuple[float, float, float, float]:
     """``n`` equal ETDRK4 steps over ``duration`` from ``(Ã, B)``; returns the final state."""
-    h = duration / n
-    e, e2, q, f1, f2, f3 = etd_coefficients(complex(-k[1], -k[0]) * h)
-    er, ei, e2r, e2i = e.real, e.imag, e2.real, e2.imag
-    qr, qi = 0.5 * h * q.real, 0.5 * h * q.imag
-    f1r, f1i, f2r, f2i = h * f1.real, h * f1.imag, 2.0 * h * f2.real, 2.0 * h * f2.imag
-    f3r, f3i = h * f3.real, h * f3.imag
-    k2, c, g, cl, r4, k7 = k[2], k[3], k[4], k[5], k[6], k[7]
-    half, sixth = 0.5 * h, h / 6.0
+    c = np.empty((STEP_CONSTANTS, 1))
+    _step_constants(k, duration, n, c, 0)
     for _ in range(n):
-        n0r, n0i, m0r, m0i = _remainders(ar, ai, br, bi, k2, c, g, cl, r4, k7)
-        xr = e2r * ar - e2i * ai
-        xi = e2r * ai + e2i * ar
-        s1r = xr + qr * n0r - qi * n0i
-        s1i = xi + qr * n0i + qi * n0r
-        t1r = br + half * m0r
-        t1i = bi + half * m0i
-        n1r, n1i, m1r, m1i = _remainders(s1r, s1i, t1r, t1i, k2, c, g, cl, r4, k7)
-        s2r = xr + qr * n1r - qi * n1i
-        s2i = xi + qr * n1i + qi * n1r
-        t2r = br + half * m1r
-        t2i = bi + half * m1i
-        n2r, n2i, m2r, m2i = _remainders(s2r, s2i, t2r, t2i, k2, c, g, cl, r4, k7)
-        dr = 2.0 * n2r - n0r
-        di = 2.0 * n2i - n0i
-        s3r = e2r * s1r - e2i * s1i + qr * dr - qi * di
-        s3i = e2r * s1i + e2i * s1r + qr * di + qi * dr
-        t3r = t1r + half * (2.0 * m2r - m0r)
-        t3i = t1i + half * (2.0 * m2i - m0i)
-        n3r, n3i, m3r, m3i = _remainders(s3r, s3i, t3r, t3i, k2, c, g, cl, r4, k7)
-        sr = n1r + n2r
-        si = n1i + n2i
-        new_r = (er * ar - ei * ai + f1r * n0r - f1i * n0i + f2r * sr - f2i * si
-                 + f3r * n3r - f3i * n3i)
-        new_i = (er * ai + ei * ar + f1r * n0i + f1i * n0r + f2r * si + f2i * sr
-                 + f3r * n3i + f3i * n3r)
-        ar, ai = new_r, new_i
-        br += sixth * (m0r + 2.0 * (m1r + m2r) + m3r)
-        bi += sixth * (m0i + 2.0 * (m1i + m2i) + m3i)
+        ar, ai, br, bi = _step(ar, ai, br, bi, c, 0)
     return ar, ai, br, bi
+
+
+LANES = 8
+"""States stepped side by side (in lockstep, each for its own number of steps)."""
+
+
+@numba.njit(cache=True)
+def _run_lanes(state: NDArray, c: NDArray, steps: NDArray, lanes: int) -> None:
+    """Step lanes ``0 … lanes−1`` of ``state`` (shape ``(4, LANES)``: ``Re Ã, Im Ã, Re B,
+    Im B``) side by side, lane ``j`` for ``steps[j]`` steps. Each lane's arithmetic is that
+    of :func:`_etd_run`; running several at once only lets the processor overlap them."""
+    most = 0
+    for j in range(lanes):
+        most = max(most, steps[j])
+    for s in range(most):
+        for j in range(lanes):
+            ar, ai, br, bi = _step(state[0, j], state[1, j], state[2, j], state[3, j], c, j)
+            if s < steps[j]:
+                state[0, j], state[1, j], state[2, j], state[3, j] = ar, ai, br, bi
+
+
+@numba.njit(cache=True)
+def advance_etd_batch(y: NDArray, k: NDArray, rows: NDArray, duration: float,
+                      step_phase: float, taken: NDArray) -> None:
+    """:func:`advance_etd` of the states ``y[rows]`` (wake frame, shape ``(B, 3)``) with
+    coefficients ``k[rows]``, in place; ``taken[rows]`` receives each one's step count (or
+    −1, its state then unchanged). The states are stepped :data:`LANES` at a time, sorted by
+    their step count so that lanes run alike; results equal :func:`advance_etd`'s."""
+    count = rows.shape[0]
+    steps = np.empty(count, dtype=np.int64)
+    for m in range(count):
+        i = rows[m]
+        steps[m] = etd_step_count(y[i, 0], y[i, 1], y[i, 2], 0.0, k[i], duration, step_phase)
+    order = np.argsort(steps, kind="mergesort")
+    state = np.empty((4, LANES))
+    c = np.empty((STEP_CONSTANTS, LANES))
+    lane_steps = np.empty(LANES, dtype=np.int64)
+    for first in range(0, count, LANES):
+        lanes = min(LANES, count - first)
+        for j in range(lanes):
+            m = order[first + j]
+            i = rows[m]
+            lane_steps[j] = steps[m] if steps[m] < MAX_STEPS else 0  # 0: given up below
+            state[0, j], state[1, j], state[2, j], state[3, j] = y[i, 0], y[i, 1], y[i, 2], 0.0
+            _step_constants(k[i], duration, steps[m], c, j)
+        _run_lanes(state, c, lane_steps, lanes)
+        for j in range(lanes):
+            m = order[first + j]
+            i = rows[m]
+            taken[i] = _finish(y[i], k[i], duration, step_phase, steps[m], state[0, j],
+                               state[1, j], state[2, j], state[3, j])
+
+
+@numba.njit(cache=True)
+def _finish(y: NDArray, k: NDArray, duration: float, step_phase: float, n: int, ar: float,
+            ai: float, br: float, bi: float) -> int:
+    """After ``n`` steps from ``y`` ended at ``(Ã, B)``: redo with more steps while the end
+    state asks for more than 25 % more, then write the wake-frame state into ``y``; returns
+    the steps taken in all, or −1 (``y`` unchanged)."""
+    total = n
+    for _ in range(8):
+        if n >= MAX_STEPS or not (math.isfinite(ar) and math.isfinite(ai)
+                                  and math.isfinite(br) and math.isfinite(bi)):
+            return -1
+        wanted = etd_step_count(ar, ai, br, bi, k, duration, step_phase)
+        if wanted <= _REDO_FACTOR * n:
+            b = math.hypot(br, bi)
+            if not b > 0.0:
+                return -1
+            y[0] = (ar * br + ai * bi) / b
+            y[1] = (ai * br - ar * bi) / b
+            y[2] = b
+            return total
+        n = wanted
+        ar, ai, br, bi = _etd_run(y[0], y[1], y[2], 0.0, k, duration, n)
+        total += n
+    return -1
 
 
 @numba.njit(cache=True)
@@ -182,25 +288,71 @@ def advance_etd(y: NDArray, k: NDArray, duration: float, step_phase: float) -> i
         The number of steps taken, or −1 if the state became non-finite, the wake vanished
         or more than :data:`MAX_STEPS` steps were asked for (``y`` is then unchanged).
     """
-    ar0, ai0, b0 = y[0], y[1], y[2]
-    n = etd_step_count(ar0, ai0, b0, 0.0, k, duration, step_phase)
-    total = 0
-    for _ in range(8):
-        if n >= MAX_STEPS:
-            return -1
-        ar, ai, br, bi = _etd_run(ar0, ai0, b0, 0.0, k, duration, n)
-        total += n
-        if not (math.isfinite(ar) and math.isfinite(ai) and math.isfinite(br)
-                and math.isfinite(bi)):
-            return -1
-        wanted = etd_step_count(ar, ai, br, bi, k, duration, step_phase)
-        if wanted <= _REDO_FACTOR * n:
-            b = math.hypot(br, bi)
-            if not b > 0.0:
-                return -1
-            y[0] = (ar * br + ai * bi) / b
-            y[1] = (ai * br - ar * bi) / b
-            y[2] = b
-            return total
-        n = wanted
-    return -1
+    n = etd_step_count(y[0], y[1], y[2], 0.0, k, duration, step_phase)
+    if n >= MAX_STEPS:
+        return -1
+    ar, ai, br, bi = _etd_run(y[0], y[1], y[2], 0.0, k, duration, n)
+    return _finish(y, k, duration, step_phase, n, ar, ai, br, bi)
+
+
+TAIL_TOLERANCE = 1e-3
+"""Largest distance (relative) from a stable steady state at which :func:`settle_tail`
+replaces the rest of a warm-up by the linearised flow (error about its square)."""
+
+
+@numba.njit(cache=True)
+def settle_tail(y: NDArray, k: NDArray, remaining: float) -> bool:
+    """Finish a long integration of ``y`` (wake frame, in place) over ``remaining`` by the
+    linearised flow about the steady state it is settling to, if it is close enough.
+
+    Newton's method on the wake-frame flow (:func:`~vivgym.physics.slowflow.wake_frame_rhs`,
+    analytic Jacobian) from ``y`` finds the steady state ``z*``. If ``|y − z*| ≤
+    TAIL_TOLERANCE |z*|`` and ``z*`` is stable (Routh–Hurwitz on the Jacobian ``J``), the state
+    after ``remaining`` is ``z* + exp(J remaining)(y − z*)``, with an error of the order of
+    the square of that distance. Returns whether it was applied (``y`` is unchanged if not).
+    """
+    z = y.copy()
+    f = np.empty(3)
+    step = np.empty(3)
+    jac = np.empty((3, 3))
+    converged = False
+    for _ in range(30):
+        wake_frame_rhs(z, k, f)
+        _wake_frame_jacobian(z, k, jac)
+        for i in range(3):
+            f[i] = -f[i]
+        _solve3(jac, f, step)
+        size = 0.0
+        for i in range(3):
+            z[i] += step[i]
+            size = max(size, abs(step[i]))
+        if not (math.isfinite(size) and z[2] > 0.0):
+            return False
+        if size <= 1e-14 * max(abs(z[0]), abs(z[1]), z[2]):
+            converged = True
+            break
+    if not converged:
+        return False
+    scale = math.sqrt(z[0] * z[0] + z[1] * z[1] + z[2] * z[2])
+    distance = math.sqrt((y[0] - z[0]) ** 2 + (y[1] - z[1]) ** 2 + (y[2] - z[2]) ** 2)
+    if not distance <= TAIL_TOLERANCE * scale:
+        return False
+    _wake_frame_jacobian(z, k, jac)
+    # characteristic polynomial λ³ + a2 λ² + a1 λ + a0 of J
+    a2 = -(jac[0, 0] + jac[1, 1] + jac[2, 2])
+    a1 = (jac[0, 0] * jac[1, 1] - jac[0, 1] * jac[1, 0] + jac[0, 0] * jac[2, 2]
+          - jac[0, 2] * jac[2, 0] + jac[1, 1] * jac[2, 2] - jac[1, 2] * jac[2, 1])
+    a0 = -(jac[0, 0] * (jac[1, 1] * jac[2, 2] - jac[1, 2] * jac[2, 1])
+           - jac[0, 1] * (jac[1, 0] * jac[2, 2] - jac[1, 2] * jac[2, 0])
+           + jac[0, 2] * (jac[1, 0] * jac[2, 1] - jac[1, 1] * jac[2, 0]))
+    if not (a2 > 0.0 and a0 > 0.0 and a2 * a1 > a0):
+        return False
+    a = np.empty((1, 3, 3))
+    for i in range(3):
+        for j in range(3):
+            a[0, i, j] = jac[i, j] * remaining
+    e = expm_batch(a)[0]
+    d0, d1, d2 = y[0] - z[0], y[1] - z[1], y[2] - z[2]
+    for i in range(3):
+        y[i] = z[i] + e[i, 0] * d0 + e[i, 1] * d1 + e[i, 2] * d2
+    return True
