@@ -13,7 +13,8 @@ style of rl-baselines3-zoo::
       eval_freq: 20000          # env steps between evaluations (0: none)
       eval_episodes: 5
       checkpoint_freq: 50000    # env steps between checkpoints (0: none)
-      learning_rate: 3.0e-4     # everything else goes to the algorithm's constructor
+      learning_rate: 3.0e-4     # everything else goes to the algorithm's constructor;
+                                # learning_rate, clip_range: also lin_<x> (linear decay to 0)
       ...
 
 A run directory receives ``model.zip``, ``vecnormalize.pkl``, ``config.yaml`` (the resolved
@@ -39,7 +40,7 @@ import yaml
 from vivgym.envs.config import load_env_config, resolve_config_path
 from vivgym.errors import ConfigError
 
-__all__ = ["ALGORITHMS", "TrainSpec", "load_train_spec", "train"]
+__all__ = ["ALGORITHMS", "LinearSchedule", "TrainSpec", "load_train_spec", "train"]
 
 ALGORITHMS = ("ppo", "sac")
 _OWN_KEYS = ("n_envs", "n_timesteps", "policy", "normalize", "env_kwargs", "eval_freq",
@@ -71,7 +72,8 @@ class TrainSpec:
 
     def to_dict(self) -> dict[str, Any]:
         out = {k: getattr(self, k) for k in ("algo", "env_id", *_OWN_KEYS)}
-        out["hyperparams"] = self.hyperparams
+        out["hyperparams"] = {k: repr(v) if isinstance(v, LinearSchedule) else v
+                              for k, v in self.hyperparams.items()}
         out["source"] = self.source
         out["env_config"] = _env_config(self.env_kwargs).to_dict()
         return out
@@ -81,6 +83,42 @@ def _env_config(env_kwargs: dict[str, Any]):
     """The environment configuration ``gym.make(id, **env_kwargs)`` builds."""
     rest = dict(env_kwargs)
     return load_env_config(rest.pop("config", None), **rest)
+
+
+class LinearSchedule:
+    """``initial · progress_remaining``: SB3's schedule convention, decaying linearly to 0
+    over training (written ``lin_<initial>`` in a config, as in rl-baselines3-zoo)."""
+
+    def __init__(self, initial: float) -> None:
+        self.initial = initial
+
+    def __call__(self, progress_remaining: float) -> float:
+        return self.initial * progress_remaining
+
+    def __repr__(self) -> str:
+        return f"lin_{self.initial:g}"
+
+
+_SCHEDULED = ("learning_rate", "clip_range")
+
+
+def _schedules(block: dict[str, Any], key: str) -> dict[str, Any]:
+    """``block`` with ``lin_<x>`` values of the schedulable keys turned into schedules."""
+    out = dict(block)
+    for name in _SCHEDULED:
+        value = out.get(name)
+        if isinstance(value, str):
+            try:
+                if not value.startswith("lin_"):
+                    raise ValueError
+                initial = float(value[4:])
+            except ValueError:
+                raise ConfigError(f"{key}.{name}: a number or 'lin_<number>' (linear decay "
+                                  f"to 0), got {value!r}") from None
+            if not initial > 0.0:
+                raise ConfigError(f"{key}.{name}: the initial value must be > 0, got {value!r}")
+            out[name] = LinearSchedule(initial)
+    return out
 
 
 def _positive_int(value: object, key: str, *, zero: bool = False) -> int:
@@ -135,7 +173,7 @@ def load_train_spec(config: str | Path, env_id: str | None = None,
         eval_episodes=_positive_int(own.get("eval_episodes", 5), f"{key}.eval_episodes"),
         checkpoint_freq=_positive_int(own.get("checkpoint_freq", 50_000),
                                       f"{key}.checkpoint_freq", zero=True),
-        hyperparams=block, source=str(path))
+        hyperparams=_schedules(block, key), source=str(path))
 
 
 def _make_env(spec: TrainSpec, seed: int, n_envs: int):

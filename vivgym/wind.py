@@ -165,7 +165,9 @@ def sample_winds(scenario: WindScenario, times: ArrayLike, rngs: Sequence[np.ran
         decay = np.exp(-np.diff(t) / s.correlation_time)
         spread = s.std * np.sqrt(1.0 - decay ** 2)
         # per history: the stationary start (drawn even when continuing), then the kicks
-        draws = np.stack([rng.standard_normal(len(t)) for rng in rngs])
+        draws = np.empty((len(rngs), len(t)))
+        for j, rng in enumerate(rngs):
+            rng.standard_normal(len(t), out=draws[j])
         x0 = s.std * draws[:, 0] if initial is None else np.asarray(initial, dtype=float)
         _ar1(x0, decay, spread * draws[:, 1:], out)
         np.exp(out, out=out)

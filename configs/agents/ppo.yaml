@@ -2,7 +2,7 @@
 algo: ppo
 vivgym/ConductorVIVSlowFlow-v0:
   n_envs: 8
-  n_timesteps: 600000
+  n_timesteps: 1200000
   policy: MlpPolicy
   normalize: true
   env_kwargs: {config: adaptive}

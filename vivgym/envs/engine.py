@@ -189,7 +189,7 @@ class Engine:
         self.wind[:horizon, rows] = sample_winds(cfg.wind, times, generators).T
         noise = np.empty((len(rows), horizon))
         for j, rng in enumerate(generators):  # each generator: wind, then noise, then phase
-            noise[j] = rng.standard_normal(horizon)
+            rng.standard_normal(horizon, out=noise[j])
             self.phase[rows[j]] = 2.0 * math.pi * rng.random()  # = rng.uniform(0, 2π)
         self.noise[:horizon, rows] = noise.T
         self.filled[rows] = horizon

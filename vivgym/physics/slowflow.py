@@ -315,8 +315,8 @@ def branch_frequency(p: NDArray, branch: int, guess: float) -> float:
     for _ in range(200):
         f, df = _frequency_function(p, lam)
         step = f / df
-        if abs(step) <= 1e-15 * lam:  # converged (before the bracket test: at the root the
-            lam -= step               # Newton step may land on a bracket end)
+        if abs(step) <= 1e-9 * lam:  # the error after this step is O(step²): round-off. (Tested
+            lam -= step              # before the bracket, on whose end the root may land.)
             break
         if f > 0.0:
             lo = lam
