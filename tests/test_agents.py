@@ -72,6 +72,16 @@ def test_bad_agent_config_is_an_error_naming_the_key(tmp_path: Path) -> None:
         load_train_spec(path)
 
 
+def test_linear_schedules_in_agent_configs(tmp_path: Path) -> None:
+    spec = load_train_spec("ppo", learning_rate="lin_3e-4", clip_range="lin_0.2")
+    rate = spec.hyperparams["learning_rate"]
+    assert rate(1.0) == pytest.approx(3e-4) and rate(0.25) == pytest.approx(7.5e-5)
+    assert spec.to_dict()["hyperparams"]["clip_range"] == "lin_0.2"  # as written in config.yaml
+    for bad in ("lin_x", "exp_3e-4", "lin_-1"):
+        with pytest.raises(ConfigError, match="learning_rate"):
+            load_train_spec("ppo", learning_rate=bad)
+
+
 def test_evaluator_and_report_on_the_baselines(tmp_path: Path) -> None:
     seeds = [1, 2]
     policies = [FixedPolicy(np.array([-1.0, 1.0, -1.0, 1.0]), name="best fixed"),
