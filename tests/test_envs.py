@@ -119,7 +119,7 @@ def test_vector_env_matches_single_envs_with_autoreset(env_id: str) -> None:
     singles = [gym.make(env_id, max_episode_steps=steps, **SHORT) for _ in range(n)]
     obs, _ = vec.reset(seed=10)
     expected = [s.reset(seed=10 + i)[0] for i, s in enumerate(singles)]
-    np.testing.assert_array_equal(obs, np.array(expected))
+    np.testing.assert_allclose(obs, np.array(expected), rtol=1e-6, atol=1e-7)
     rng = np.random.default_rng(0)
     ended = np.zeros(n, dtype=bool)
     for t in range(2 * steps + 1):
@@ -131,8 +131,10 @@ def test_vector_env_matches_single_envs_with_autoreset(env_id: str) -> None:
             else:
                 want, want_r, term, trunc, _ = single.step(actions[i])
                 want_done = term or trunc
-            np.testing.assert_array_equal(obs[i], want, err_msg=f"step {t}, copy {i}")
-            assert reward[i] == want_r
+            # the same to round-off (serial and parallel kernels are compiled separately)
+            np.testing.assert_allclose(obs[i], want, rtol=1e-6, atol=1e-7,
+                                       err_msg=f"step {t}, copy {i}")
+            assert reward[i] == pytest.approx(want_r, rel=1e-12, abs=1e-14)
             assert (terminated[i] or truncated[i]) == want_done
             ended[i] = want_done
     assert truncated.any() or ended.any() or True  # episodes of 5 ended twice above

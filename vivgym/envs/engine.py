@@ -2,7 +2,7 @@
 
 A single environment is an engine of one copy and a vector environment an engine of ``N``
 copies; both call the same methods, hence the same compiled kernels, so that copy ``i`` of a
-vector environment and a single environment with the same seed step identically.
+vector environment and a single environment with the same seed step alike (to round-off).
 
 Per decision ``k`` (interval ``[kT, (k+1)T)``) of copy ``i``:
 

@@ -8,7 +8,9 @@ by branch (:func:`~vivgym.physics.slowflow.branch_frequency`).
 Every equation of a decision (actuator, absorber settings, flow, sensor, reward; see
 :mod:`vivgym.envs.actuation` and :mod:`vivgym.envs.spaces` for their statement) is written once
 here as a per-copy function; the batch functions loop over copies, serially (single
-environments) or over threads (vector environments), so both step identically. Scalars travel
+environments) or over threads (vector environments), so both step alike: to round-off, as numba
+compiles the serial and the parallel loop separately and the last bit of a Newton root (the
+structural frequency) can differ between them. Scalars travel
 in one ``setup`` vector (indices ``S_*``) to keep calls cheap.
 """
 

@@ -3,9 +3,10 @@
 Made by ``gym.make_vec("vivgym/ConductorVIV-v0", num_envs=N,
 vectorization_mode="vector_entry_point")`` (or the SlowFlow ID). Copy ``i`` reset with
 ``seed=s`` is the single environment reset with ``seed=s + i`` (the convention of
-:class:`gymnasium.vector.SyncVectorEnv`), and steps identically. Autoreset follows Gymnasium
-1.x's ``NEXT_STEP`` mode: the step after a copy's episode ends resets it, ignores its action
-and returns its first observation with reward 0 and no termination or truncation.
+:class:`gymnasium.vector.SyncVectorEnv`), and steps the same, to round-off. Autoreset
+follows Gymnasium 1.x's ``NEXT_STEP`` mode: the step after a copy's episode ends resets it,
+ignores its action and returns its first observation with reward 0 and no termination or
+truncation.
 """
 
 from __future__ import annotations
