@@ -209,6 +209,7 @@ ConductorVIVSlowFlowEnv.__doc__ = _DOC.format(
     title="Adaptive absorber tuning on a conductor in drifting wind: slow-flow backend.",
     name="ConductorVIVSlowFlow-v0",
     backend="This backend integrates the method-of-multiple-scales slow flow (Eq. 33) of the "
-            "same ROM, with coefficients recomputed for every setting and wind: a fast "
-            "surrogate with the same spaces, accurate to the few per cent of first-order "
-            "averaging (``docs/validation.md``).")
+            "same ROM, with coefficients recomputed for every setting and wind (ETDRK4 with "
+            "the cable's beat exact, ``integrator.method``/``step_phase``): a fast surrogate "
+            "with the same spaces, accurate to the few per cent of first-order averaging "
+            "(``docs/validation.md``).")
