@@ -17,13 +17,14 @@ from vivgym.physics.slow_etd import (
     DEFAULT_STEP_PHASE,
     WAKE_STEP,
     _etd_run,
+    _remainders,
     advance_etd,
     etd_coefficients,
     etd_step_count,
     settle_tail,
 )
 from vivgym.physics.slow_integrator import integrate_slow_flow
-from vivgym.physics.slowflow import SLOW_HEAD, slow_vector_from_rom
+from vivgym.physics.slowflow import SLOW_HEAD, slow_rhs, slow_vector_from_rom
 
 SLOW = vivgym.ENV_IDS[1]
 
@@ -47,6 +48,23 @@ def test_etd_coefficients_match_the_augmented_matrix_exponential(z: complex) -> 
     got = etd_coefficients(z)
     for g, e in zip(got, expected, strict=True):
         assert abs(g - e) <= 1e-12 * max(abs(e), 1e-3)
+
+
+def test_the_remainders_are_the_slow_flow_less_its_linear_part() -> None:
+    """ETDRK4's split must be the slow flow's own equations: (−D − iΔ)Ã + N_A and N_B equal
+    slow_rhs at random states."""
+    _, vectors, _ = _decision_problems(3)
+    rng = np.random.default_rng(1)
+    out = np.empty(4)
+    for k in vectors:
+        for _ in range(20):
+            z = rng.normal(0.0, [0.05, 0.05, 0.1, 0.1])
+            slow_rhs(z, k, out)
+            n_ar, n_ai, n_br, n_bi = _remainders(z[0], z[1], z[2], z[3], k[2], k[3], k[4],
+                                                 k[5], k[6], k[7])
+            linear = complex(-k[1], -k[0]) * complex(z[0], z[1])
+            np.testing.assert_allclose([linear.real + n_ar, linear.imag + n_ai, n_br, n_bi],
+                                       out, rtol=1e-12, atol=1e-18)
 
 
 def _linear_vector(delta: float, decay: float, c: float) -> np.ndarray:

@@ -120,7 +120,9 @@ def etd_step_count(ar: float, ai: float, br: float, bi: float, k: NDArray, durat
 @numba.njit(cache=True, inline="always")
 def _remainders(ar: float, ai: float, br: float, bi: float, k2: float, c: float, g: float,
                 cl: float, r4: float, k7: float) -> tuple[float, float, float, float]:
-    """``(N_A, N_B)`` as real and imaginary parts (module docstring)."""
+    """``(N_A, N_B)`` as real and imaginary parts (module docstring): the right-hand side of
+    :func:`~vivgym.physics.slowflow.slow_rhs` less its linear part ``(−D − iΔ) Ã``, written
+    over scalars for the step's inner loop (``tests/test_slow_etd.py`` holds the two equal)."""
     a2 = ar * ar + ai * ai
     b2 = br * br + bi * bi
     w = g * (cl - r4 * b2)
