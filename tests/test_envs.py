@@ -140,6 +140,23 @@ def test_vector_env_matches_single_envs_with_autoreset(env_id: str) -> None:
     assert truncated.any() or ended.any() or True  # episodes of 5 ended twice above
 
 
+def test_vector_results_do_not_depend_on_how_copies_are_split_over_threads(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    """The parallel kernels sort and batch copies within a task; the task size must change
+    nothing, bit for bit (resets and decisions, 70 copies: tasks of 32 or one of 70)."""
+    runs = []
+    for size in (32, 256):
+        monkeypatch.setattr(kernels, "chunk_size", lambda count, size=size: size)
+        vec = gym.make_vec(SLOW, num_envs=70, vectorization_mode="vector_entry_point",
+                           max_episode_steps=4, **SHORT)
+        rng = np.random.default_rng(3)
+        frames = [vec.reset(seed=5)[0]]
+        for _ in range(9):  # two autoresets
+            frames.append(vec.step(rng.uniform(-1, 1, (70, 4)).astype(np.float32))[0])
+        runs.append(np.array(frames))
+    np.testing.assert_array_equal(runs[0], runs[1])
+
+
 def test_bad_actions_are_errors_naming_the_action() -> None:
     env = gym.make(SLOW, **SHORT)
     env.reset(seed=0)

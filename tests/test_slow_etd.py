@@ -15,10 +15,12 @@ import scipy.linalg
 import vivgym
 from vivgym.physics.slow_etd import (
     DEFAULT_STEP_PHASE,
+    LANES,
     WAKE_STEP,
     _etd_run,
     _remainders,
     advance_etd,
+    advance_etd_batch,
     etd_coefficients,
     etd_step_count,
     settle_tail,
@@ -145,6 +147,24 @@ def test_step_rule_is_accurate_on_random_decisions(step_phase: float, mean_error
     assert errors.mean() < mean_error
     assert errors.max() < max_error
     assert steps[0] < np.mean(counts) < steps[1]
+
+
+def test_batched_lanes_equal_single_runs_bit_for_bit() -> None:
+    """advance_etd_batch steps states side by side (sorted, LANES at a time, vectorized):
+    each must end exactly where advance_etd takes it alone, whichever rows are batched."""
+    states, vectors, _ = _decision_problems(3 * LANES + 5, seed=2)  # full lanes, a remainder
+    y0, k = np.array(states), np.array(vectors)
+    alone = y0.copy()
+    counts = np.array([advance_etd(alone[i], k[i], 50.0, DEFAULT_STEP_PHASE)
+                       for i in range(len(alone))])
+    assert counts.min() > 0 and len(set(counts)) > 5  # lanes of unequal lengths
+    for rows in (np.arange(len(y0)), np.arange(len(y0))[::-3]):
+        y, taken = y0.copy(), np.full(len(y0), -7)
+        advance_etd_batch(y, k, rows, 50.0, DEFAULT_STEP_PHASE, taken)
+        np.testing.assert_array_equal(y[rows], alone[rows])
+        np.testing.assert_array_equal(taken[rows], counts[rows])
+        others = np.setdiff1d(np.arange(len(y0)), rows)
+        np.testing.assert_array_equal(y[others], y0[others])  # untouched
 
 
 def test_step_count_follows_the_detuning_and_the_wake() -> None:

@@ -167,7 +167,7 @@ def sample_winds(scenario: WindScenario, times: ArrayLike, rngs: Sequence[np.ran
         # per history: the stationary start (drawn even when continuing), then the kicks
         draws = np.empty((len(rngs), len(t)))
         for j, rng in enumerate(rngs):
-            rng.standard_normal(len(t), out=draws[j])
+            draws[j] = rng.standard_normal(len(t))
         x0 = s.std * draws[:, 0] if initial is None else np.asarray(initial, dtype=float)
         _ar1(x0, decay, spread * draws[:, 1:], out)
         np.exp(out, out=out)

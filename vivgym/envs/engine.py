@@ -157,8 +157,12 @@ class Engine:
         h = np.full(len(params), 1.0)
         status = np.zeros(len(params), dtype=np.int64)
         if duration > 0.0:
-            settle = kernels.slow_settle_parallel if self.parallel else kernels.slow_settle
-            settle(z, h, params, omega_y, np.arange(len(params)), duration, status, self.setup)
+            rows = np.arange(len(params))
+            if self.parallel:
+                kernels.slow_settle_parallel(z, h, params, omega_y, rows, duration, status,
+                                             self.setup, kernels.chunk_size(len(rows)))
+            else:
+                kernels.slow_settle(z, h, params, omega_y, rows, duration, status, self.setup)
         else:
             kernels.track_frequencies(params, self.branch, omega_y)
         return z, h, status
@@ -186,12 +190,13 @@ class Engine:
         horizon = cfg.episode_steps + 1
         times = cfg.decision_interval * np.arange(horizon)
         generators = [rngs[i] for i in rows]
-        self.wind[:horizon, rows] = sample_winds(cfg.wind, times, generators).T
+        rows = np.asarray(rows, dtype=np.int64)
+        kernels.put_histories(self.wind, sample_winds(cfg.wind, times, generators), rows)
         noise = np.empty((len(rows), horizon))
         for j, rng in enumerate(generators):  # each generator: wind, then noise, then phase
-            rng.standard_normal(horizon, out=noise[j])
+            noise[j] = rng.standard_normal(horizon)
             self.phase[rows[j]] = 2.0 * math.pi * rng.random()  # = rng.uniform(0, 2π)
-        self.noise[:horizon, rows] = noise.T
+        kernels.put_histories(self.noise, noise, rows)
         self.filled[rows] = horizon
         self.steps[rows] = 0
         self.settings[rows] = self.nominal_settings
@@ -270,12 +275,15 @@ class SlowFlowEngine(Engine):
         self.amplitude[rows] = self.sensor_gain * 2.0 * np.hypot(z[:, 0], z[:, 1])
 
     def _decide(self, actions: NDArray) -> None:
-        kernel = kernels.slow_decision_parallel if self.parallel else kernels.slow_decision
-        kernel(self.settings, actions, self.change, self.mapping.k_nominal,
-               self.mapping.c_unit, self.k, self.c, self.params, self.base, self.wind,
-               self.noise, self.steps, self.omega_s, self.omega_y, self.z, self._h,
-               self.amplitude, self.status, self.terms, self.reward, self.terminated,
-               self.setup)
+        arrays = (self.settings, actions, self.change, self.mapping.k_nominal,
+                  self.mapping.c_unit, self.k, self.c, self.params, self.base, self.wind,
+                  self.noise, self.steps, self.omega_s, self.omega_y, self.z, self._h,
+                  self.amplitude, self.status, self.terms, self.reward, self.terminated,
+                  self.setup)
+        if self.parallel:
+            kernels.slow_decision_parallel(*arrays, kernels.chunk_size(self.batch))
+        else:
+            kernels.slow_decision(*arrays)
 
     def slow_state(self) -> tuple[NDArray, NDArray, NDArray]:
         a = 2.0 * np.hypot(self.z[:, 0], self.z[:, 1])

@@ -31,10 +31,12 @@ __all__ = [
     "OK",
     "SETUP_SIZE",
     "absorber_settings",
+    "chunk_size",
     "configure",
     "measured_frequencies",
     "move_settings",
     "observe_sensors",
+    "put_histories",
     "score",
     "settings_step",
     "slow_decision",
@@ -257,8 +259,17 @@ def _settle_rows(z: NDArray, h: NDArray, params: NDArray, omega_y: NDArray, rows
 
 # --- batch entry points ------------------------------------------------------------------------
 
-_CHUNK = 32
-"""Copies per task of the parallel kernels."""
+_CHUNK_MIN, _CHUNK_MAX = 32, 256
+"""Copies per task of the parallel kernels: long tasks, so that the integrator's lanes are
+filled with copies of similar step counts (``advance_etd_batch`` sorts within a task), but
+at least one task per thread."""
+
+
+def chunk_size(count: int) -> int:
+    """Copies per task of a parallel kernel over ``count`` copies, for numba's current number
+    of threads (:data:`_CHUNK_MIN`, :data:`_CHUNK_MAX`)."""
+    per_thread = -(-count // numba.get_num_threads())
+    return max(_CHUNK_MIN, min(_CHUNK_MAX, per_thread))
 
 
 @numba.njit(cache=True)
@@ -328,13 +339,14 @@ def slow_settle(z: NDArray, h: NDArray, params: NDArray, omega_y: NDArray, rows:
 
 @numba.njit(cache=True, parallel=True)
 def slow_settle_parallel(z: NDArray, h: NDArray, params: NDArray, omega_y: NDArray,
-                         rows: NDArray, duration: float, status: NDArray,
-                         setup: NDArray) -> None:
-    """:func:`slow_settle` with the copies spread over threads (chunks of ``_CHUNK``)."""
+                         rows: NDArray, duration: float, status: NDArray, setup: NDArray,
+                         size: int) -> None:
+    """:func:`slow_settle` with the copies spread over threads, ``size`` per task
+    (:func:`chunk_size`)."""
     count = rows.shape[0]
-    for chunk in numba.prange((count + _CHUNK - 1) // _CHUNK):
-        lo = chunk * _CHUNK
-        _settle_rows(z, h, params, omega_y, rows[lo:min(count, lo + _CHUNK)], duration,
+    for task in numba.prange((count + size - 1) // size):
+        lo = task * size
+        _settle_rows(z, h, params, omega_y, rows[lo:min(count, lo + size)], duration,
                      status, setup)
 
 
@@ -389,14 +401,15 @@ def slow_decision_parallel(settings: NDArray, action: NDArray, change: NDArray,
                            steps: NDArray, omega_s: NDArray, omega_y: NDArray, z: NDArray,
                            h: NDArray, amplitude: NDArray, status: NDArray,
                            terms: NDArray, reward: NDArray, terminated: NDArray,
-                           setup: NDArray) -> None:
-    """:func:`slow_decision` with the copies spread over threads (chunks of ``_CHUNK``)."""
+                           setup: NDArray, size: int) -> None:
+    """:func:`slow_decision` with the copies spread over threads, ``size`` per task
+    (:func:`chunk_size`)."""
     batch = z.shape[0]
-    for chunk in numba.prange((batch + _CHUNK - 1) // _CHUNK):
-        lo = chunk * _CHUNK
+    for task in numba.prange((batch + size - 1) // size):
+        lo = task * size
         _slow_decisions(settings, action, change, k_nominal, c_unit, k, c, params, base,
                         wind, noise, steps, omega_s, omega_y, z, h, amplitude, status, terms,
-                        reward, terminated, setup, lo, min(batch, lo + _CHUNK))
+                        reward, terminated, setup, lo, min(batch, lo + size))
 
 
 @numba.njit(cache=True)
@@ -423,6 +436,15 @@ def readings(amplitude: NDArray, omega_s: NDArray, omega_y: NDArray, terms: NDAr
     out[3] = terms[i, 0]
     out[4] = terms[i, 1]
     out[5] = status[i]
+
+
+@numba.njit(cache=True)
+def put_histories(table: NDArray, histories: NDArray, rows: NDArray) -> None:
+    """Write history ``j`` (row ``j`` of ``histories``, shape ``(len(rows), m)``) into column
+    ``rows[j]`` of the (decision, copy) ``table``, from its first decision on."""
+    for n in range(histories.shape[1]):
+        for j in range(rows.shape[0]):
+            table[n, rows[j]] = histories[j, n]
 
 
 @numba.njit(cache=True)

@@ -199,15 +199,20 @@ def _etd_run(ar: float, ai: float, br: float, bi: float, k: NDArray, duration: f
     return ar, ai, br, bi
 
 
-LANES = 8
-"""States stepped side by side (in lockstep, each for its own number of steps)."""
+LANES = 16
+"""States stepped side by side (in lockstep, each for its own number of steps). At 16 the
+compiler vectorizes the lane loop of :func:`_run_lanes` (4 doubles wide, 4 interleaved); at 8
+it leaves it scalar, and a lane-step costs about 45 ns instead of 30. Vectorizing across
+lanes does the same operations on each lane, so each lane's result stays that of
+:func:`_etd_run`, bit for bit."""
 
 
 @numba.njit(cache=True)
 def _run_lanes(state: NDArray, c: NDArray, steps: NDArray, lanes: int) -> None:
     """Step lanes ``0 … lanes−1`` of ``state`` (shape ``(4, LANES)``: ``Re Ã, Im Ã, Re B,
     Im B``) side by side, lane ``j`` for ``steps[j]`` steps. Each lane's arithmetic is that
-    of :func:`_etd_run`; running several at once only lets the processor overlap them."""
+    of :func:`_etd_run`; running several at once only lets the processor do them together
+(in vector registers, see :data:`LANES`)."""
     most = 0
     for j in range(lanes):
         most = max(most, steps[j])
