@@ -201,10 +201,11 @@ def _etd_run(ar: float, ai: float, br: float, bi: float, k: NDArray, duration: f
 
 LANES = 16
 """States stepped side by side (in lockstep, each for its own number of steps). At 16 the
-compiler vectorizes the lane loop of :func:`_run_lanes` (4 doubles wide, 4 interleaved); at 8
-it leaves it scalar, and a lane-step costs about 45 ns instead of 30. Vectorizing across
-lanes does the same operations on each lane, so each lane's result stays that of
-:func:`_etd_run`, bit for bit."""
+compiler vectorizes the lane loop of :func:`_run_lanes` (on the development machine's AMD Zen:
+4 doubles wide, 4 interleaved); at 8 it leaves it scalar, and a lane-step costs about 45 ns
+instead of 30. Vectorizing across lanes does the same operations on each lane (no fast-math,
+no fused multiply-add), so each lane's result stays that of :func:`_etd_run`, bit for bit, on
+any processor."""
 
 
 @numba.njit(cache=True)
