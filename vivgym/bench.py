@@ -13,7 +13,7 @@ from vivgym.physics.integrators import DEFAULT_STEPS_PER_PERIOD, LawsonBatch, in
 from vivgym.physics.rom import rom_parameters
 from vivgym.simulation import initial_state
 
-__all__ = ["BENCH_CONFIG", "bench_env", "bench_rom", "bench_slowflow"]
+__all__ = ["BENCH_CONFIG", "bench_env", "bench_rom", "bench_slowflow", "profile_vector_env"]
 
 BENCH_CONFIG = Path(__file__).resolve().parent.parent / "configs" / "paper" / "fig8.yaml"
 """The benchmark's parameter set: paper Fig. 8 with nonlinear absorbers (γ = k)."""
@@ -228,4 +228,53 @@ def bench_env(*, seconds: float = 6.0, copies: int = 1024, rom_copies: int = 256
         "rom_vector_periods_per_s": rom_vector * periods,
         "periods_per_decision": periods,
         "rom_precision": engine.config.integrator.precision,
+    }
+
+
+def profile_vector_env(copies: int = 1024, seed: int = 0) -> dict[str, float | int]:
+    """Where the time of a slow-flow vector env step goes, per step with random actions for
+    every copy (one run, best of several repeats of each part).
+
+    ``decisions_ms``: the compiled decision of every copy (``engine._decide``); ``step_ms``: a
+    whole ``VectorEnv.step`` without resets, ``python_ms`` the difference; ``reset_ms``:
+    resetting every copy (wind and noise draws, warm-up), and ``reset_per_step_ms`` that cost
+    spread over an episode (``episode_steps + 1`` steps: the copies reset together at the
+    ``NEXT_STEP`` autoreset).
+    """
+    import gymnasium as gym
+
+    import vivgym
+
+    vec = gym.make_vec(vivgym.ENV_IDS[1], num_envs=copies,
+                       vectorization_mode="vector_entry_point")
+    engine = vec.engine
+    rng = np.random.default_rng(seed)
+    actions = rng.uniform(-1.0, 1.0, (20, copies, engine.mapping.action_size))
+    actions32 = actions.astype(np.float32)
+    vec.reset(seed=seed)
+    for a in actions32[:5]:  # compile, and leave the warm-up state
+        vec.step(a)
+    rows = np.arange(copies)
+
+    def decisions() -> None:
+        for a in actions:
+            engine._decide(a)
+
+    def steps() -> None:
+        for a in actions32:
+            vec.step(a)
+
+    decide = _best_of(decisions, 7) / len(actions)
+    reset = _best_of(lambda: engine.reset(rows, vec._rngs), 5)
+    engine.reset(rows, vec._rngs)
+    step = _best_of(steps, 7) / len(actions)
+    per_episode = engine.config.episode_steps + 1
+    return {
+        "copies": copies,
+        "decisions_ms": 1e3 * decide,
+        "step_ms": 1e3 * step,
+        "python_ms": 1e3 * (step - decide),
+        "reset_ms": 1e3 * reset,
+        "reset_per_step_ms": 1e3 * reset / per_episode,
+        "estimated_env_steps_per_s": copies / (step + reset / per_episode),
     }
