@@ -18,12 +18,11 @@ from typing import Any
 import numpy as np
 import yaml
 
-from vivgym.envs.config import resolve_config_path
 from vivgym.errors import ConfigError
+from vivgym.resources import MAIN_CONFIG, resolve_config_path
 
 __all__ = ["MAIN_CONFIG", "load_main_config", "run_main"]
 
-MAIN_CONFIG = "configs/main.yaml"
 SLOW_ID, ROM_ID = "vivgym/ConductorVIVSlowFlow-v0", "vivgym/ConductorVIV-v0"
 _DEFAULTS: dict[str, Any] = {
     "scenario": "adaptive", "output": "results/main", "seed": 0,
@@ -75,16 +74,16 @@ def run_main(config: str | Path | None = None, *, progress: bool = True,
     """Run the main job; returns the report's path (module docstring)."""
     from tqdm import tqdm
 
-    from agents.baselines import (
+    from vivgym.agents.baselines import (
         FixedPolicy,
         OracleAdaptive,
         RandomPolicy,
         best_fixed_setting,
         grid_check,
     )
-    from agents.evaluate import evaluate_policy
-    from agents.report import write_report
-    from agents.train import load_agent, load_train_spec, train
+    from vivgym.agents.evaluate import evaluate_policy
+    from vivgym.agents.report import write_report
+    from vivgym.agents.train import load_agent, load_train_spec, train
 
     cfg = load_main_config(config, **changes)
     out = Path(cfg["output"])

@@ -8,7 +8,7 @@ from typing import Any
 
 import numpy as np
 
-from agents.evaluate import PolicyResult
+from vivgym.agents.evaluate import PolicyResult
 
 __all__ = ["targets", "write_report"]
 

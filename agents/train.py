@@ -37,8 +37,9 @@ from typing import Any
 import numpy as np
 import yaml
 
-from vivgym.envs.config import load_env_config, resolve_config_path
+from vivgym.envs.config import load_env_config
 from vivgym.errors import ConfigError
+from vivgym.resources import resolve_config_path
 
 __all__ = ["ALGORITHMS", "LinearSchedule", "TrainSpec", "load_train_spec", "train"]
 

@@ -24,8 +24,11 @@ from vivgym.config import load_parameter_set  # noqa: E402
 from vivgym.params import System  # noqa: E402
 from vivgym.physics.basis import modal_basis  # noqa: E402
 from vivgym.physics.rom import rom_parameters  # noqa: E402
-from vivgym.physics.slowflow import slow_flow_coefficients  # noqa: E402
-from vivgym.physics.steady import frequency_response, states_at  # noqa: E402
+from vivgym.physics.slowflow import (  # noqa: E402
+    frequency_response,
+    slow_flow_coefficients,
+    states_at,
+)
 from vivgym.simulation import simulate_steady  # noqa: E402
 
 SIGMAS = (-200.0, -100.0, -50.0, 0.0, 50.0, 100.0, 200.0)

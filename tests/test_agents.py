@@ -9,10 +9,10 @@ import numpy as np
 import pytest
 import yaml
 
-from agents.baselines import FixedPolicy, OracleAdaptive, RandomPolicy, fixed_setting_cost
-from agents.evaluate import evaluate_policy, interval
-from agents.report import targets, write_report
-from agents.train import load_agent, load_train_spec
+from vivgym.agents.baselines import FixedPolicy, OracleAdaptive, RandomPolicy, fixed_setting_cost
+from vivgym.agents.evaluate import evaluate_policy, interval
+from vivgym.agents.report import targets, write_report
+from vivgym.agents.train import load_agent, load_train_spec
 from vivgym.cli.main import main
 from vivgym.errors import ConfigError
 
@@ -137,7 +137,7 @@ def test_best_fixed_beats_a_per_absorber_grid() -> None:
     of the 16 episodes the optimiser used): nothing on the grid is better by more than 1 %."""
     import itertools
 
-    from agents.baselines import FixedCost, best_fixed_setting
+    from vivgym.agents.baselines import FixedCost, best_fixed_setting
 
     seeds = np.arange(5000, 5008)
     kw = {"config": "adaptive"}

@@ -18,9 +18,9 @@ from vivgym.envs import conductor, kernels
 from vivgym.envs.config import load_env_config
 from vivgym.errors import ConfigError
 from vivgym.physics.rom import RomParameters
-from vivgym.physics.slow_integrator import integrate_slow_flow
 from vivgym.physics.slowflow import (
     branch_frequency,
+    integrate_slow_flow,
     slow_flow_coefficients,
     structural_branch,
     structural_mode,

@@ -42,10 +42,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from vivgym.cli.frc import curve_for
 from vivgym.config import load_parameter_set, with_override
+from vivgym.curves import curve_for
 from vivgym.params import System
-from vivgym.physics.steady import FrequencyResponse
+from vivgym.physics.slowflow import FrequencyResponse
 
 PAPER = Path(__file__).resolve().parents[1] / "configs" / "paper"
 

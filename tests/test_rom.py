@@ -10,9 +10,15 @@ import pytest
 from vivgym.config import load_parameter_set, with_override
 from vivgym.params import System
 from vivgym.physics.basis import modal_basis
-from vivgym.physics.integrators import LawsonBatch, integrate_reference
 from vivgym.physics.modes import natural_frequencies
-from vivgym.physics.rom import energy, linear_matrix, rhs, rom_parameters
+from vivgym.physics.rom import (
+    LawsonBatch,
+    energy,
+    integrate_reference,
+    linear_matrix,
+    rhs,
+    rom_parameters,
+)
 from vivgym.simulation import initial_state, measure_oscillation, simulate_steady
 
 PAPER = Path(__file__).resolve().parent.parent / "configs" / "paper"
@@ -261,7 +267,7 @@ def test_expm_batch_matches_scipy() -> None:
     """The BLAS-free matrix exponential of the Lawson propagators vs scipy.linalg.expm."""
     import scipy.linalg
 
-    from vivgym.physics.integrators import expm_batch
+    from vivgym.physics.linalg import expm_batch
 
     rng = np.random.default_rng(0)
     for scale in (0.01, 0.3, 3.0):

@@ -1,4 +1,4 @@
-"""The environments' slow-flow integrator (ETDRK4, vivgym.physics.slow_etd) against independent
+"""The environments' slow-flow integrator (ETDRK4, vivgym.physics.slowflow.etd) against independent
 references: the φ functions from a matrix exponential, the closed-form linear response, the
 method's order, and DOP853 on decisions of the default environment."""
 
@@ -13,20 +13,24 @@ import pytest
 import scipy.linalg
 
 import vivgym
-from vivgym.physics.slow_etd import (
+from vivgym.physics.slowflow import (
+    SLOW_HEAD,
+    integrate_slow_flow,
+    settle_tail,
+    slow_rhs,
+    slow_vector_from_rom,
+)
+from vivgym.physics.slowflow.etd import (
     DEFAULT_STEP_PHASE,
     LANES,
     WAKE_STEP,
-    _etd_run,
-    _remainders,
     advance_etd,
     advance_etd_batch,
     etd_coefficients,
+    etd_run,
     etd_step_count,
-    settle_tail,
+    remainders,
 )
-from vivgym.physics.slow_integrator import integrate_slow_flow
-from vivgym.physics.slowflow import SLOW_HEAD, slow_rhs, slow_vector_from_rom
 
 SLOW = vivgym.ENV_IDS[1]
 
@@ -62,7 +66,7 @@ def test_the_remainders_are_the_slow_flow_less_its_linear_part() -> None:
         for _ in range(20):
             z = rng.normal(0.0, [0.05, 0.05, 0.1, 0.1])
             slow_rhs(z, k, out)
-            n_ar, n_ai, n_br, n_bi = _remainders(z[0], z[1], z[2], z[3], k[2], k[3], k[4],
+            n_ar, n_ai, n_br, n_bi = remainders(z[0], z[1], z[2], z[3], k[2], k[3], k[4],
                                                  k[5], k[6], k[7])
             linear = complex(-k[1], -k[0]) * complex(z[0], z[1])
             np.testing.assert_allclose([linear.real + n_ar, linear.imag + n_ai, n_br, n_bi],
@@ -83,7 +87,7 @@ def test_the_beat_of_a_linear_cable_is_exact_in_two_steps() -> None:
     k = _linear_vector(delta, decay, c)
     a0 = complex(0.03, -0.01)
     T = 50.0  # about 7 turns of the beat
-    ar, ai, br, bi = _etd_run(a0.real, a0.imag, b, 0.0, k, T, 2)
+    ar, ai, br, bi = etd_run(a0.real, a0.imag, b, 0.0, k, T, 2)
     L = complex(-decay, -delta)
     exact = np.exp(L * T) * a0 + (np.exp(L * T) - 1.0) / L * (-1j * c * b)
     assert complex(ar, ai) == pytest.approx(exact, abs=1e-15)
@@ -119,10 +123,10 @@ def _reference(z0: np.ndarray, k: np.ndarray, T: float) -> np.ndarray:
 def test_fourth_order_convergence_on_a_nonlinear_decision() -> None:
     states, vectors, _ = _decision_problems(3)
     z0, k = states[2], vectors[2]
-    ref = _etd_run(z0[0], z0[1], z0[2], 0.0, k, 50.0, 1024)
+    ref = etd_run(z0[0], z0[1], z0[2], 0.0, k, 50.0, 1024)
     errors = []
     for n in (32, 64):
-        got = _etd_run(z0[0], z0[1], z0[2], 0.0, k, 50.0, n)
+        got = etd_run(z0[0], z0[1], z0[2], 0.0, k, 50.0, n)
         errors.append(math.hypot(got[0] - ref[0], got[1] - ref[1]))
     assert 10.0 < errors[0] / errors[1] < 24.0  # 2⁴ = 16
 

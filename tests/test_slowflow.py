@@ -12,11 +12,14 @@ import scipy.integrate
 from vivgym.config import load_parameter_set, with_override
 from vivgym.params import System
 from vivgym.physics.basis import modal_basis
-from vivgym.physics.integrators import integrate_reference
 from vivgym.physics.response import zero_crossing_frequency
-from vivgym.physics.rom import rhs, rom_parameters
-from vivgym.physics.slowflow import rotating_rhs, slow_flow_coefficients
-from vivgym.physics.steady import frequency_response, states_at
+from vivgym.physics.rom import integrate_reference, rhs, rom_parameters
+from vivgym.physics.slowflow import (
+    frequency_response,
+    rotating_rhs,
+    slow_flow_coefficients,
+    states_at,
+)
 from vivgym.simulation import simulate_steady
 
 PAPER = Path(__file__).resolve().parent.parent / "configs" / "paper"
@@ -154,7 +157,7 @@ def test_slow_flow_error_shrinks_with_the_small_terms() -> None:
                                                          (False, "dopri")])
 def test_compiled_slow_flow_integrator_matches_scipy(wake_phase_frame: bool,
                                                      method: str) -> None:
-    from vivgym.physics.slow_integrator import integrate_slow_flow
+    from vivgym.physics.slowflow import integrate_slow_flow
 
     system = with_override(paper("fig8"), "absorbers.gamma", "pi**4/2.5")
     basis = modal_basis(system)
@@ -180,7 +183,7 @@ def test_compiled_slow_flow_integrator_matches_scipy(wake_phase_frame: bool,
 def test_slow_flow_integration_lands_exactly_on_awkward_end_times(method: str) -> None:
     """A step that ends a rounding error short of t_end must not leave a sliver of a step
     (which once made the step-size check report an underflow)."""
-    from vivgym.physics.slow_integrator import integrate_slow_flow
+    from vivgym.physics.slowflow import integrate_slow_flow
 
     system = paper("fig4")
     basis = modal_basis(system)

@@ -9,13 +9,18 @@ import numpy as np
 
 from vivgym.config import load_parameter_set, with_override
 from vivgym.physics.basis import modal_basis
-from vivgym.physics.integrators import DEFAULT_STEPS_PER_PERIOD, LawsonBatch, integrate_reference
-from vivgym.physics.rom import rom_parameters
+from vivgym.physics.rom import (
+    DEFAULT_STEPS_PER_PERIOD,
+    LawsonBatch,
+    integrate_reference,
+    rom_parameters,
+)
+from vivgym.resources import CONFIG_ROOT
 from vivgym.simulation import initial_state
 
 __all__ = ["BENCH_CONFIG", "bench_env", "bench_rom", "bench_slowflow", "profile_vector_env"]
 
-BENCH_CONFIG = Path(__file__).resolve().parent.parent / "configs" / "paper" / "fig8.yaml"
+BENCH_CONFIG = CONFIG_ROOT / "paper" / "fig8.yaml"
 """The benchmark's parameter set: paper Fig. 8 with nonlinear absorbers (γ = k)."""
 
 
@@ -103,9 +108,11 @@ def bench_slowflow(*, span: float = 20000.0, frc_points: int = 2000, repeats: in
     its end. The curve spans σ ∈ [−300, 300].
     """
     from vivgym.comparison import rom_to_slow_state
-    from vivgym.physics.slow_integrator import integrate_slow_flow
-    from vivgym.physics.slowflow import slow_flow_coefficients
-    from vivgym.physics.steady import frequency_response
+    from vivgym.physics.slowflow import (
+        frequency_response,
+        integrate_slow_flow,
+        slow_flow_coefficients,
+    )
 
     parameter_set = load_parameter_set(config)
     system = with_override(parameter_set.system, "absorbers.gamma", "pi**4/2.5")

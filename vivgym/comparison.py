@@ -10,8 +10,11 @@ from numpy.typing import NDArray
 from vivgym.params import System
 from vivgym.physics.basis import modal_basis
 from vivgym.physics.rom import rom_parameters
-from vivgym.physics.slow_integrator import integrate_slow_flow
-from vivgym.physics.slowflow import SlowFlowCoefficients, slow_flow_coefficients
+from vivgym.physics.slowflow import (
+    SlowFlowCoefficients,
+    integrate_slow_flow,
+    slow_flow_coefficients,
+)
 from vivgym.physics.states import complex_amplitudes
 from vivgym.simulation import SimulationResult, initial_state, simulate_steady
 

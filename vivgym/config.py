@@ -19,6 +19,7 @@ Numbers may be arithmetic strings of numbers, ``pi`` and ``e`` (see
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import re
 from collections.abc import Mapping, Sequence
@@ -31,6 +32,7 @@ import yaml
 from vivgym.errors import ConfigError
 from vivgym.expressions import evaluate_number
 from vivgym.params import Absorber, Cable, Lift, Scaling, System, Wake
+from vivgym.resources import resolve_config_path
 
 __all__ = [
     "Panel",
@@ -336,7 +338,8 @@ def load_parameter_set(path: str | Path) -> ParameterSet:
     Parameters
     ----------
     path : str or Path
-        The YAML file.
+        The YAML file, or the name of a shipped parameter set (``"paper/fig8"``; see
+        :func:`vivgym.resources.resolve_config_path`).
 
     Raises
     ------
@@ -345,6 +348,9 @@ def load_parameter_set(path: str | Path) -> ParameterSet:
         the file and the key).
     """
     path = Path(path)
+    if not path.is_file():
+        with contextlib.suppress(ConfigError):  # if not found: reported below, as given
+            path = resolve_config_path(path, "paper")
     try:
         text = path.read_text()
     except OSError as exc:

@@ -11,17 +11,17 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from vivgym.cli.compare import plot_comparison
-from vivgym.cli.frc import curve_for, curve_values, draw_curve
 from vivgym.comparison import compare
 from vivgym.config import ParameterSet, load_parameter_set, with_override
+from vivgym.curves import curve_for
 from vivgym.physics.response import harmonic_envelope
-from vivgym.plotting import pyplot, save_figure
+from vivgym.plotting import curve_values, draw_curve, plot_comparison, pyplot, save_figure
+from vivgym.resources import CONFIG_ROOT
 from vivgym.simulation import simulate_steady
 
 __all__ = ["PAPER_DIR", "available_figures", "draw_figure"]
 
-PAPER_DIR = Path(__file__).resolve().parent.parent / "configs" / "paper"
+PAPER_DIR = CONFIG_ROOT / "paper"
 
 
 def available_figures() -> list[str]:

@@ -9,9 +9,16 @@ from numpy.typing import NDArray
 
 from vivgym.params import System
 from vivgym.physics.basis import ModalBasis, modal_basis
-from vivgym.physics.integrators import DEFAULT_STEPS_PER_PERIOD, LawsonBatch
 from vivgym.physics.response import oscillation_amplitude, zero_crossing_frequency
-from vivgym.physics.rom import RomParameters, linear_matrix, rhs, rom_parameters, state_size
+from vivgym.physics.rom import (
+    DEFAULT_STEPS_PER_PERIOD,
+    LawsonBatch,
+    RomParameters,
+    linear_matrix,
+    rhs,
+    rom_parameters,
+    state_size,
+)
 
 __all__ = ["SimulationResult", "initial_state", "measure_oscillation", "simulate_steady",
            "slow_time_scale"]

@@ -13,7 +13,7 @@ __all__ = ["add_parsers"]
 
 
 def _train(args: argparse.Namespace) -> int:
-    from agents.train import load_train_spec, train
+    from vivgym.agents.train import load_train_spec, train
 
     overrides = {}
     if args.timesteps is not None:
@@ -34,10 +34,15 @@ def _evaluate(args: argparse.Namespace) -> int:
     import numpy as np
 
     import vivgym
-    from agents.baselines import FixedPolicy, OracleAdaptive, RandomPolicy, best_fixed_setting
-    from agents.evaluate import evaluate_policy
-    from agents.report import write_report
-    from agents.train import load_agent
+    from vivgym.agents.baselines import (
+        FixedPolicy,
+        OracleAdaptive,
+        RandomPolicy,
+        best_fixed_setting,
+    )
+    from vivgym.agents.evaluate import evaluate_policy
+    from vivgym.agents.report import write_report
+    from vivgym.agents.train import load_agent
 
     env_kwargs = {"config": args.scenario}
     slow_id, rom_id = vivgym.ENV_IDS[1], vivgym.ENV_IDS[0]
@@ -81,7 +86,7 @@ def _evaluate(args: argparse.Namespace) -> int:
 
 
 def _main(args: argparse.Namespace) -> int:
-    from agents.main_job import run_main
+    from vivgym.agents.main_job import run_main
 
     changes = {"output": args.output} if args.output else {}
     run_main(args.config, progress=not args.no_progress, argv=args.argv, **changes)

@@ -6,37 +6,11 @@ import argparse
 import json
 from pathlib import Path
 
-from vivgym.comparison import Comparison, compare
+from vivgym.comparison import compare
 from vivgym.config import load_parameter_set
-from vivgym.physics.response import harmonic_envelope
-from vivgym.plotting import pyplot, save_figure
+from vivgym.plotting import plot_comparison
 
-__all__ = ["add_parser", "plot_comparison"]
-
-
-def plot_comparison(result: Comparison, path: Path, title: str = "") -> None:
-    """Envelopes of the cable (midspan) and the wake over time: ROM against slow flow."""
-    plt = pyplot()
-    rom = result.rom
-    fig, axes = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
-    omega = rom.omega_s
-    x = rom.history
-    envelope_y = abs(result.y_midspan) * harmonic_envelope(x[:, 0], x[:, 1], omega)
-    envelope_q = harmonic_envelope(x[:, 2], x[:, 3], omega)
-    for ax, rom_env, slow, label in (
-            (axes[0], envelope_y, abs(result.y_midspan) * result.slow_a, r"$|w(0.5)|$"),
-            (axes[1], envelope_q, result.slow_q, "wake $q$")):
-        ax.plot(rom.history_time, rom_env, color="0.6", lw=2.5, label="ROM (envelope)")
-        ax.plot(result.slow_time, slow, color="C3", lw=1.2, ls="--", label="slow flow")
-        ax.set_ylabel(label)
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=8, loc="lower right")
-    axes[1].set_xlabel(r"$\tau$")
-    diff = result.summary()["relative_difference"]
-    fig.suptitle(f"{title}  σ = {rom.sigma:g}: steady amplitude differs by "
-                 f"{100 * diff['amplitude_y']:+.2f} % (cable), {100 * diff['amplitude_q']:+.2f} %"
-                 f" (wake); frequency by {diff['frequency']:+.1e}", fontsize=9)
-    save_figure(fig, path)
+__all__ = ["add_parser"]
 
 
 def _run(args: argparse.Namespace) -> int:

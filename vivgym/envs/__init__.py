@@ -13,9 +13,9 @@ def register_envs() -> None:
     import gymnasium as gym
     import yaml
 
-    from vivgym.envs.config import DEFAULT_CONFIG
+    from vivgym.resources import DEFAULT_ENV_CONFIG
 
-    episode_steps = int(yaml.safe_load(DEFAULT_CONFIG.read_text())["episode_steps"])
+    episode_steps = int(yaml.safe_load(DEFAULT_ENV_CONFIG.read_text())["episode_steps"])
 
     targets = {
         "vivgym/ConductorVIV-v0": ("ConductorVIVEnv", "ConductorVIVVectorEnv"),

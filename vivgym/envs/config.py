@@ -22,42 +22,18 @@ from vivgym.config import load_parameter_set, with_override
 from vivgym.errors import ConfigError
 from vivgym.expressions import evaluate_number
 from vivgym.params import System
-from vivgym.physics.slow_etd import DEFAULT_STEP_PHASE, MAX_STEP_PHASE
+from vivgym.physics.slowflow.etd import DEFAULT_STEP_PHASE, MAX_STEP_PHASE
+from vivgym.resources import DEFAULT_ENV_CONFIG, resolve_config_path
 from vivgym.wind import WindScenario
 
 __all__ = [
-    "CONFIG_ROOT",
-    "DEFAULT_CONFIG",
     "Actuation",
     "EnvConfig",
     "IntegratorSettings",
     "RewardWeights",
     "Sensor",
     "load_env_config",
-    "resolve_config_path",
 ]
-
-CONFIG_ROOT = Path(__file__).resolve().parents[2] / "configs"
-"""The repository's ``configs/`` folder (relative names resolve here)."""
-
-DEFAULT_CONFIG = CONFIG_ROOT / "envs" / "default.yaml"
-"""The configuration used when none is given."""
-
-
-def resolve_config_path(name: str | Path, folder: str = "") -> Path:
-    """Find a YAML file: an existing path as given, else under ``configs/<folder>/``.
-
-    ``"paper/fig8"`` and ``"paper/fig8.yaml"`` both name ``configs/paper/fig8.yaml``.
-    """
-    path = Path(name)
-    candidates = [path, CONFIG_ROOT / folder / path, CONFIG_ROOT / path]
-    candidates += [c.with_suffix(".yaml") for c in candidates if c.suffix != ".yaml"]
-    for candidate in candidates:
-        if candidate.is_file():
-            return candidate
-    raise ConfigError(f"{name}: no such configuration file (looked in the working directory "
-                      f"and under {CONFIG_ROOT / folder})")
-
 
 def _mapping(data: object, key: str) -> Mapping[str, Any]:
     if not isinstance(data, Mapping):
@@ -203,8 +179,8 @@ class IntegratorSettings:
     ----------
     method : {"etd", "rosenbrock"}
         The slow flow's integrator between decisions: ETDRK4 with the beat of the cable exact
-        (:mod:`vivgym.physics.slow_etd`, fast) or the adaptive A-stable Rosenbrock method
-        (:func:`~vivgym.physics.slow_integrator.advance_wake_frame`, error-controlled).
+        (:mod:`vivgym.physics.slowflow.etd`, fast) or the adaptive A-stable Rosenbrock method
+        (:func:`~vivgym.physics.slowflow.advance_wake_frame`, error-controlled).
     step_phase : float
         ETDRK4: largest turn (rad) of the flow's fastest turning rate per step, in ``(0, 2]``.
     rtol, atol : float
@@ -407,7 +383,7 @@ def load_env_config(config: str | Path | Mapping[str, Any] | EnvConfig | None = 
     ----------
     config : str, Path, mapping, EnvConfig or None
         A YAML file (a path, or a name under ``configs/envs/``), a mapping, an existing
-        config, or ``None`` for :data:`DEFAULT_CONFIG`.
+        config, or ``None`` for :data:`vivgym.resources.DEFAULT_ENV_CONFIG`.
     **changes
         Top-level keys merged over the file (nested mappings merge key by key).
     """
@@ -416,7 +392,7 @@ def load_env_config(config: str | Path | Mapping[str, Any] | EnvConfig | None = 
             return config
         config = config.to_dict()
     if config is None or isinstance(config, str | Path):
-        path = DEFAULT_CONFIG if config is None else resolve_config_path(config, "envs")
+        path = DEFAULT_ENV_CONFIG if config is None else resolve_config_path(config, "envs")
         data = _read_env_file(path)
         try:
             return EnvConfig.from_dict(_merge(data, changes))

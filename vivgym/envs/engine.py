@@ -32,8 +32,7 @@ from vivgym.envs import kernels
 from vivgym.envs.actuation import ActionMapping
 from vivgym.envs.config import EnvConfig
 from vivgym.physics.basis import modal_basis
-from vivgym.physics.integrators import LawsonBatch
-from vivgym.physics.rom import rom_parameters, state_size
+from vivgym.physics.rom import LawsonBatch, rom_parameters, state_size
 from vivgym.physics.slowflow import absorber_amplitudes, structural_branch
 from vivgym.physics.states import complex_amplitudes, rom_state
 from vivgym.wind import sample_wind, sample_winds

@@ -23,9 +23,14 @@ import numpy as np
 from numpy.typing import NDArray
 
 from vivgym.physics.rom import HEAD, flow_damping
-from vivgym.physics.slow_etd import advance_etd_batch, settle_tail
-from vivgym.physics.slow_integrator import advance_wake_frame
-from vivgym.physics.slowflow import SLOW_HEAD, branch_frequency, slow_vector_from_rom
+from vivgym.physics.slowflow import (
+    SLOW_HEAD,
+    advance_etd_batch,
+    advance_wake_frame,
+    branch_frequency,
+    settle_tail,
+    slow_vector_from_rom,
+)
 
 __all__ = [
     "OK",

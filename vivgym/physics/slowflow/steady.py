@@ -1,10 +1,10 @@
 """Steady states of the slow flow and frequency-response curves, by exact parametrisation.
 
-Steady states of the rotating-frame slow flow (:mod:`.slowflow`) are relative equilibria:
-``Ã`` and ``B`` rotate together at a slow rate ``ν`` (the cable responds at ``ω̄_s + ν``). With
-``ρ = B/Ã`` the wake equation gives ``ρ = (ω_y F̄/2)/(iν − g(q))`` and the cable equation splits
-into ``Im ρ = D/c`` (``D = d/2m``) and ``Δ = −ν + β a² − c Re ρ`` (``β = 3κ_eff/(8 ω_y m)``). The
-first is a circle in the ``(ν, g)`` plane,
+Steady states of the rotating-frame slow flow (:mod:`vivgym.physics.slowflow`) are
+relative equilibria: ``Ã`` and ``B`` rotate together at a slow rate ``ν`` (the cable responds
+at ``ω̄_s + ν``). With ``ρ = B/Ã`` the wake equation gives ``ρ = (ω_y F̄/2)/(iν − g(q))`` and the
+cable equation splits into ``Im ρ = D/c`` (``D = d/2m``) and ``Δ = −ν + β a² − c Re ρ``
+(``β = 3κ_eff/(8 ω_y m)``). The first is a circle in the ``(ν, g)`` plane,
 
     ν = ν_m (1 − cos t)/2,   g = −(ν_m/2) sin t,   ν_m = −(ω_y F̄/2) c/D,   t ∈ (0, 2π),
 
@@ -19,18 +19,32 @@ fixed-point iteration at each point.
 With sinusoidal lift the curve is the classical forced Duffing one, parametrised by ``a``.
 Stability: eigenvalues of the Jacobian of the polar flow ``(a, q, Γ)``; the trivial state's from
 the linearised rotating-frame flow.
+
+:func:`settle_tail` finishes a long integration near a stable steady state by the linearised
+flow about it (Newton's method on the wake-frame flow).
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 from numpy.typing import NDArray
 
-from vivgym.physics.slowflow import SlowFlowCoefficients, polar_jacobian
+from vivgym.physics.linalg import expm_batch, solve3
+from vivgym.physics.slowflow.coefficients import SlowFlowCoefficients
+from vivgym.physics.slowflow.equations import polar_jacobian, wake_frame_jacobian, wake_frame_rhs
 
-__all__ = ["FrequencyResponse", "frequency_response", "states_at", "trivial_stability"]
+__all__ = [
+    "TAIL_TOLERANCE",
+    "FrequencyResponse",
+    "frequency_response",
+    "settle_tail",
+    "states_at",
+    "trivial_stability",
+]
 
 
 @dataclass(frozen=True)
@@ -221,3 +235,66 @@ def states_at(curve: FrequencyResponse, detuning: float) -> list[dict[str, float
                 "branch": int(branch),
             })
     return sorted(found, key=lambda state: state["a"])
+
+
+TAIL_TOLERANCE = 1e-3
+"""Largest distance (relative) from a stable steady state at which :func:`settle_tail`
+replaces the rest of a warm-up by the linearised flow (error about its square)."""
+
+
+@numba.njit(cache=True)
+def settle_tail(y: NDArray, k: NDArray, remaining: float) -> bool:
+    """Finish a long integration of ``y`` (wake frame, in place) over ``remaining`` by the
+    linearised flow about the steady state it is settling to, if it is close enough.
+
+    Newton's method on the wake-frame flow (:func:`~vivgym.physics.slowflow.wake_frame_rhs`,
+    analytic Jacobian) from ``y`` finds the steady state ``z*``. If ``|y − z*| ≤
+    TAIL_TOLERANCE |z*|`` and ``z*`` is stable (Routh–Hurwitz on the Jacobian ``J``), the state
+    after ``remaining`` is ``z* + exp(J remaining)(y − z*)``, with an error of the order of
+    the square of that distance. Returns whether it was applied (``y`` is unchanged if not).
+    """
+    z = y.copy()
+    f = np.empty(3)
+    step = np.empty(3)
+    jac = np.empty((3, 3))
+    converged = False
+    for _ in range(30):
+        wake_frame_rhs(z, k, f)
+        wake_frame_jacobian(z, k, jac)
+        for i in range(3):
+            f[i] = -f[i]
+        solve3(jac, f, step)
+        size = 0.0
+        for i in range(3):
+            z[i] += step[i]
+            size = max(size, abs(step[i]))
+        if not (math.isfinite(size) and z[2] > 0.0):
+            return False
+        if size <= 1e-14 * max(abs(z[0]), abs(z[1]), z[2]):
+            converged = True
+            break
+    if not converged:
+        return False
+    scale = math.sqrt(z[0] * z[0] + z[1] * z[1] + z[2] * z[2])
+    distance = math.sqrt((y[0] - z[0]) ** 2 + (y[1] - z[1]) ** 2 + (y[2] - z[2]) ** 2)
+    if not distance <= TAIL_TOLERANCE * scale:
+        return False
+    wake_frame_jacobian(z, k, jac)
+    # characteristic polynomial λ³ + a2 λ² + a1 λ + a0 of J
+    a2 = -(jac[0, 0] + jac[1, 1] + jac[2, 2])
+    a1 = (jac[0, 0] * jac[1, 1] - jac[0, 1] * jac[1, 0] + jac[0, 0] * jac[2, 2]
+          - jac[0, 2] * jac[2, 0] + jac[1, 1] * jac[2, 2] - jac[1, 2] * jac[2, 1])
+    a0 = -(jac[0, 0] * (jac[1, 1] * jac[2, 2] - jac[1, 2] * jac[2, 1])
+           - jac[0, 1] * (jac[1, 0] * jac[2, 2] - jac[1, 2] * jac[2, 0])
+           + jac[0, 2] * (jac[1, 0] * jac[2, 1] - jac[1, 1] * jac[2, 0]))
+    if not (a2 > 0.0 and a0 > 0.0 and a2 * a1 > a0):
+        return False
+    a = np.empty((1, 3, 3))
+    for i in range(3):
+        for j in range(3):
+            a[0, i, j] = jac[i, j] * remaining
+    e = expm_batch(a)[0]
+    d0, d1, d2 = y[0] - z[0], y[1] - z[1], y[2] - z[2]
+    for i in range(3):
+        y[i] = z[i] + e[i, 0] * d0 + e[i, 1] * d1 + e[i, 2] * d2
+    return True

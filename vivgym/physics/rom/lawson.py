@@ -1,4 +1,4 @@
-"""Time integration of the ROM: a scipy reference and a fast batched exponential integrator.
+"""The ROM's fast batched exponential integrator (fourth-order Lawson).
 
 The fast integrator is the fourth-order Lawson (integrating-factor Runge–Kutta) method: the
 linear part ``L`` of the ROM (:func:`vivgym.physics.rom.linear_matrix`) is propagated exactly by
@@ -23,55 +23,23 @@ from dataclasses import dataclass
 
 import numba
 import numpy as np
-import scipy.integrate
 from numpy.typing import ArrayLike, NDArray
 
-from vivgym.physics.rom import HEAD, cubic_terms, linear_matrix, rhs, state_size
+from vivgym.physics.linalg import expm_batch
+from vivgym.physics.rom.equations import HEAD, cubic_terms, linear_matrix, state_size
 
 __all__ = [
     "DEFAULT_STEPS_PER_PERIOD",
     "LawsonBatch",
-    "expm_batch",
-    "integrate_reference",
     "step_size",
 ]
+
 
 DEFAULT_STEPS_PER_PERIOD = 20
 """Lawson steps per shedding period ``2π/ω̄_s``: keeps steady amplitudes within 0.1 % of a
 tight DOP853 reference (``tests/test_rom.py``; measured errors a few 1e-4). Strongly nonlinear
 or absorber-dominated transients need more (the error grows like ``h⁴`` and the cube of the
 cubic terms' size)."""
-
-
-def integrate_reference(p: ArrayLike, x0: ArrayLike, t_span: tuple[float, float], *,
-                        t_eval: ArrayLike | None = None, method: str = "DOP853",
-                        rtol: float = 1e-10, atol: float = 1e-12) -> scipy.integrate.OdeResult:
-    """Integrate the ROM with :func:`scipy.integrate.solve_ivp` (the reference).
-
-    Parameters
-    ----------
-    p : array_like
-        Parameter vector (:attr:`RomParameters.vector`).
-    x0 : array_like
-        Initial state ``(y, ẏ, q, q̇, v_1, v̇_1, …)``.
-    t_span : (float, float)
-        Start and end time ``τ``.
-    t_eval : array_like, optional
-        Output times.
-    method, rtol, atol
-        Passed to :func:`~scipy.integrate.solve_ivp`.
-    """
-    p = np.ascontiguousarray(p, dtype=float)
-    x0 = np.ascontiguousarray(x0, dtype=float)
-    if x0.shape != (state_size((p.shape[0] - HEAD) // 5),):
-        raise ValueError(f"x0: expected shape ({state_size((p.shape[0] - HEAD) // 5)},), "
-                         f"got {x0.shape}")
-
-    def fun(_t: float, x: NDArray) -> NDArray:
-        return rhs(x, p)
-
-    return scipy.integrate.solve_ivp(fun, t_span, x0, method=method, rtol=rtol, atol=atol,
-                                     t_eval=t_eval)
 
 
 def step_size(p: ArrayLike, steps_per_period: int = DEFAULT_STEPS_PER_PERIOD) -> NDArray:
@@ -209,58 +177,6 @@ def _unchunk(a: NDArray, batch: int) -> NDArray:
     """Inverse of :func:`_chunk`."""
     a = np.moveaxis(a, -1, 1)
     return a.reshape((-1, *a.shape[2:]))[:batch]
-
-
-@numba.njit(cache=True)
-def _matmul(a: NDArray, b: NDArray, out: NDArray) -> None:
-    d = a.shape[0]
-    for i in range(d):
-        for j in range(d):
-            acc = 0.0
-            for k in range(d):
-                acc += a[i, k] * b[k, j]
-            out[i, j] = acc
-
-
-@numba.njit(cache=True)
-def expm_batch(a: NDArray) -> NDArray:
-    """``exp(A)`` of each matrix of ``a`` (shape ``(B, d, d)``) by scaling and squaring with a
-    degree-18 Taylor polynomial after scaling to ``‖A‖₁ ≤ 1/2``.
-
-    The truncation error is below ``(1/2)^19/19! ≈ 1.6e-23`` relative before squaring, so the
-    result agrees with :func:`scipy.linalg.expm` to round-off (tested). Written in plain loops
-    so that no BLAS thread pool is woken: on few cores, OpenBLAS threads spinning beside
-    numba's slowed the ROM environment sixteen-fold.
-    """
-    batch, d = a.shape[0], a.shape[1]
-    out = np.empty_like(a)
-    term = np.empty((d, d))
-    work = np.empty((d, d))
-    for m in range(batch):
-        norm = 0.0
-        for j in range(d):
-            col = 0.0
-            for i in range(d):
-                col += abs(a[m, i, j])
-            norm = max(norm, col)
-        squarings = 0
-        while norm > 0.5:
-            norm *= 0.5
-            squarings += 1
-        scale = 0.5 ** squarings
-        # Horner: E = I + A(I + A/2(I + A/3(… )))
-        result = np.eye(d)
-        for n in range(18, 0, -1):
-            _matmul(a[m], result, work)
-            for i in range(d):
-                for j in range(d):
-                    term[i, j] = work[i, j] * scale / n + (1.0 if i == j else 0.0)
-            result[:, :] = term
-        for _ in range(squarings):
-            _matmul(result, result, work)
-            result[:, :] = work
-        out[m] = result
-    return out
 
 
 @dataclass

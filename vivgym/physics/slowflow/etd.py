@@ -34,28 +34,46 @@ import numba
 import numpy as np
 from numpy.typing import NDArray
 
-from vivgym.physics.integrators import expm_batch
-from vivgym.physics.slow_integrator import _solve3, _wake_frame_jacobian
-from vivgym.physics.slowflow import wake_frame_rhs
+__all__ = [
+    "DEFAULT_STEP_PHASE",
+    "LANES",
+    "MAX_STEPS",
+    "MAX_STEP_PHASE",
+    "STEP_CONSTANTS",
+    "WAKE_STEP",
+    "advance_etd",
+    "advance_etd_batch",
+    "etd_coefficients",
+    "etd_run",
+    "etd_step_count",
+    "remainders",
+]
 
-__all__ = ["DEFAULT_STEP_PHASE", "MAX_STEP_PHASE", "WAKE_STEP", "advance_etd",
-           "advance_etd_batch", "etd_coefficients", "etd_step_count", "settle_tail"]
 
 DEFAULT_STEP_PHASE = 1.0
 """Largest turn (rad) of the fastest slow-flow rate per step."""
 
+
 MAX_STEP_PHASE = 2.0
 """Largest ``step_phase`` accepted (about three steps per turn)."""
+
 
 WAKE_STEP = 1.5
 """Largest ``h ·`` (wake relaxation rate) per step: the wake amplitude is stepped with the
 classical Runge–Kutta weights, whose stability limit on a decay is 2.78."""
 
+
 _TAYLOR_RADIUS = 0.25
 """Below it the φ functions are summed as series (11 and 13 terms reach round-off)."""
+
+
 _INVERSE_FACTORIALS = np.array([1.0 / math.factorial(j) for j in range(16)])
 """``1/j!``: Taylor coefficients of the ``φ`` functions (``φ_k(z) = Σ_j z^j/(j+k)!``)."""
+
+
 _REDO_FACTOR = 1.25
+
+
 MAX_STEPS = 10_000_000
 """Steps above which a call gives up (a rate this large is a blow-up, not physics)."""
 
@@ -118,7 +136,7 @@ def etd_step_count(ar: float, ai: float, br: float, bi: float, k: NDArray, durat
 
 
 @numba.njit(cache=True, inline="always")
-def _remainders(ar: float, ai: float, br: float, bi: float, k2: float, c: float, g: float,
+def remainders(ar: float, ai: float, br: float, bi: float, k2: float, c: float, g: float,
                 cl: float, r4: float, k7: float) -> tuple[float, float, float, float]:
     """``(N_A, N_B)`` as real and imaginary parts (module docstring): the right-hand side of
     :func:`~vivgym.physics.slowflow.slow_rhs` less its linear part ``(−D − iΔ) Ã``, written
@@ -158,26 +176,26 @@ def _step(ar: float, ai: float, br: float, bi: float, c: NDArray, j: int
     f1r, f1i, f2r, f2i, f3r, f3i = c[6, j], c[7, j], c[8, j], c[9, j], c[10, j], c[11, j]
     k2, cc, g, cl, r4, k7 = c[12, j], c[13, j], c[14, j], c[15, j], c[16, j], c[17, j]
     half, sixth = c[18, j], c[19, j]
-    n0r, n0i, m0r, m0i = _remainders(ar, ai, br, bi, k2, cc, g, cl, r4, k7)
+    n0r, n0i, m0r, m0i = remainders(ar, ai, br, bi, k2, cc, g, cl, r4, k7)
     xr = e2r * ar - e2i * ai
     xi = e2r * ai + e2i * ar
     s1r = xr + qr * n0r - qi * n0i
     s1i = xi + qr * n0i + qi * n0r
     t1r = br + half * m0r
     t1i = bi + half * m0i
-    n1r, n1i, m1r, m1i = _remainders(s1r, s1i, t1r, t1i, k2, cc, g, cl, r4, k7)
+    n1r, n1i, m1r, m1i = remainders(s1r, s1i, t1r, t1i, k2, cc, g, cl, r4, k7)
     s2r = xr + qr * n1r - qi * n1i
     s2i = xi + qr * n1i + qi * n1r
     t2r = br + half * m1r
     t2i = bi + half * m1i
-    n2r, n2i, m2r, m2i = _remainders(s2r, s2i, t2r, t2i, k2, cc, g, cl, r4, k7)
+    n2r, n2i, m2r, m2i = remainders(s2r, s2i, t2r, t2i, k2, cc, g, cl, r4, k7)
     dr = 2.0 * n2r - n0r
     di = 2.0 * n2i - n0i
     s3r = e2r * s1r - e2i * s1i + qr * dr - qi * di
     s3i = e2r * s1i + e2i * s1r + qr * di + qi * dr
     t3r = t1r + half * (2.0 * m2r - m0r)
     t3i = t1i + half * (2.0 * m2i - m0i)
-    n3r, n3i, m3r, m3i = _remainders(s3r, s3i, t3r, t3i, k2, cc, g, cl, r4, k7)
+    n3r, n3i, m3r, m3i = remainders(s3r, s3i, t3r, t3i, k2, cc, g, cl, r4, k7)
     sr = n1r + n2r
     si = n1i + n2i
     new_r = (er * ar - ei * ai + f1r * n0r - f1i * n0i + f2r * sr - f2i * si
@@ -189,7 +207,7 @@ def _step(ar: float, ai: float, br: float, bi: float, c: NDArray, j: int
 
 
 @numba.njit(cache=True)
-def _etd_run(ar: float, ai: float, br: float, bi: float, k: NDArray, duration: float,
+def etd_run(ar: float, ai: float, br: float, bi: float, k: NDArray, duration: float,
              n: int) -> tuple[float, float, float, float]:
     """``n`` equal ETDRK4 steps over ``duration`` from ``(Ã, B)``; returns the final state."""
     c = np.empty((STEP_CONSTANTS, 1))
@@ -204,7 +222,7 @@ LANES = 16
 compiler vectorizes the lane loop of :func:`_run_lanes` (on the development machine's AMD Zen:
 4 doubles wide, 4 interleaved); at 8 it leaves it scalar, and a lane-step costs about 45 ns
 instead of 30. Vectorizing across lanes does the same operations on each lane (no fast-math,
-no fused multiply-add), so each lane's result stays that of :func:`_etd_run`, bit for bit, on
+no fused multiply-add), so each lane's result stays that of :func:`etd_run`, bit for bit, on
 any processor."""
 
 
@@ -212,7 +230,7 @@ any processor."""
 def _run_lanes(state: NDArray, c: NDArray, steps: NDArray, lanes: int) -> None:
     """Step lanes ``0 … lanes−1`` of ``state`` (shape ``(4, LANES)``: ``Re Ã, Im Ã, Re B,
     Im B``) side by side, lane ``j`` for ``steps[j]`` steps. Each lane's arithmetic is that
-    of :func:`_etd_run`; running several at once only lets the processor do them together
+    of :func:`etd_run`; running several at once only lets the processor do them together
 (in vector registers, see :data:`LANES`)."""
     most = 0
     for j in range(lanes):
@@ -277,7 +295,7 @@ def _finish(y: NDArray, k: NDArray, duration: float, step_phase: float, n: int, 
             y[2] = b
             return total
         n = wanted
-        ar, ai, br, bi = _etd_run(y[0], y[1], y[2], 0.0, k, duration, n)
+        ar, ai, br, bi = etd_run(y[0], y[1], y[2], 0.0, k, duration, n)
         total += n
     return -1
 
@@ -299,68 +317,5 @@ def advance_etd(y: NDArray, k: NDArray, duration: float, step_phase: float) -> i
     n = etd_step_count(y[0], y[1], y[2], 0.0, k, duration, step_phase)
     if n >= MAX_STEPS:
         return -1
-    ar, ai, br, bi = _etd_run(y[0], y[1], y[2], 0.0, k, duration, n)
+    ar, ai, br, bi = etd_run(y[0], y[1], y[2], 0.0, k, duration, n)
     return _finish(y, k, duration, step_phase, n, ar, ai, br, bi)
-
-
-TAIL_TOLERANCE = 1e-3
-"""Largest distance (relative) from a stable steady state at which :func:`settle_tail`
-replaces the rest of a warm-up by the linearised flow (error about its square)."""
-
-
-@numba.njit(cache=True)
-def settle_tail(y: NDArray, k: NDArray, remaining: float) -> bool:
-    """Finish a long integration of ``y`` (wake frame, in place) over ``remaining`` by the
-    linearised flow about the steady state it is settling to, if it is close enough.
-
-    Newton's method on the wake-frame flow (:func:`~vivgym.physics.slowflow.wake_frame_rhs`,
-    analytic Jacobian) from ``y`` finds the steady state ``z*``. If ``|y − z*| ≤
-    TAIL_TOLERANCE |z*|`` and ``z*`` is stable (Routh–Hurwitz on the Jacobian ``J``), the state
-    after ``remaining`` is ``z* + exp(J remaining)(y − z*)``, with an error of the order of
-    the square of that distance. Returns whether it was applied (``y`` is unchanged if not).
-    """
-    z = y.copy()
-    f = np.empty(3)
-    step = np.empty(3)
-    jac = np.empty((3, 3))
-    converged = False
-    for _ in range(30):
-        wake_frame_rhs(z, k, f)
-        _wake_frame_jacobian(z, k, jac)
-        for i in range(3):
-            f[i] = -f[i]
-        _solve3(jac, f, step)
-        size = 0.0
-        for i in range(3):
-            z[i] += step[i]
-            size = max(size, abs(step[i]))
-        if not (math.isfinite(size) and z[2] > 0.0):
-            return False
-        if size <= 1e-14 * max(abs(z[0]), abs(z[1]), z[2]):
-            converged = True
-            break
-    if not converged:
-        return False
-    scale = math.sqrt(z[0] * z[0] + z[1] * z[1] + z[2] * z[2])
-    distance = math.sqrt((y[0] - z[0]) ** 2 + (y[1] - z[1]) ** 2 + (y[2] - z[2]) ** 2)
-    if not distance <= TAIL_TOLERANCE * scale:
-        return False
-    _wake_frame_jacobian(z, k, jac)
-    # characteristic polynomial λ³ + a2 λ² + a1 λ + a0 of J
-    a2 = -(jac[0, 0] + jac[1, 1] + jac[2, 2])
-    a1 = (jac[0, 0] * jac[1, 1] - jac[0, 1] * jac[1, 0] + jac[0, 0] * jac[2, 2]
-          - jac[0, 2] * jac[2, 0] + jac[1, 1] * jac[2, 2] - jac[1, 2] * jac[2, 1])
-    a0 = -(jac[0, 0] * (jac[1, 1] * jac[2, 2] - jac[1, 2] * jac[2, 1])
-           - jac[0, 1] * (jac[1, 0] * jac[2, 2] - jac[1, 2] * jac[2, 0])
-           + jac[0, 2] * (jac[1, 0] * jac[2, 1] - jac[1, 1] * jac[2, 0]))
-    if not (a2 > 0.0 and a0 > 0.0 and a2 * a1 > a0):
-        return False
-    a = np.empty((1, 3, 3))
-    for i in range(3):
-        for j in range(3):
-            a[0, i, j] = jac[i, j] * remaining
-    e = expm_batch(a)[0]
-    d0, d1, d2 = y[0] - z[0], y[1] - z[1], y[2] - z[2]
-    for i in range(3):
-        y[i] = z[i] + e[i, 0] * d0 + e[i, 1] * d1 + e[i, 2] * d2
-    return True

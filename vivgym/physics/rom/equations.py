@@ -43,11 +43,9 @@ __all__ = [
     "state_size",
 ]
 
+
 HEAD = 11
 """Number of leading entries of the parameter vector before the per-absorber blocks."""
-# Layout: 0 1/M, 1 d, 2 K, 3 κ, 4 f_L b1, 5 ω̄_s, 6 G, 7 C_L0², 8 4 b12/b1, 9 F̄, 10 wake on (1/0);
-# absorber p at HEAD + 5p: Y_p, 1/α2p, k_p, γ_p, c_p. (No division and no literal constant in
-# the kernels, so that they compile to pure float32 arithmetic for float32 arrays.)
 
 
 @numba.njit(cache=True)

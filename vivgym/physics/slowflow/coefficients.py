@@ -1,0 +1,236 @@
+"""Coefficients of the method-of-multiple-scales slow flow (paper Eq. 33, physics.md §4).
+
+Around the linear mode ``φ = (1, φ_1, …, φ_n)`` of the ROM's undamped structure at ``ω_y``
+(``φ_p = Ψ_p Y_p`` for the exact mode), with ``y = A e^{iω_y τ} + c.c.``,
+``q = B e^{iω̄_s τ} + c.c.`` and ``Δ = ω̄_s − ω_y``, first-order averaging of the ROM gives, in the
+rotating variable ``Ã = A e^{−iΔτ}``,
+
+    Ã' = −iΔ Ã − (d/2m) Ã + i (3 κ_eff / (2 ω_y m)) |Ã|² Ã − i c B,     c = f_L b1 / (2 ω_y m)
+    B' = (ω̄_s G/2) (C_L0² − 4 r |B|²) B + (ω_y F̄/2) Ã,                  r = b12/b1
+
+    m     = M + Σ α2p φ_p²                       (modal mass)
+    d     = 2μ̄ b1 + 2 f_L ᾱ b1/ω̄_s + Σ c_p (Y_p − φ_p)²
+    κ_eff = κ + Σ γ_p (Y_p − φ_p)⁴
+
+(with sinusoidal lift, ``B = q0/2`` is fixed). The system is autonomous and invariant under a
+common phase shift of ``(Ã, B)``; with ``Ã = ½ a e^{iθ}``, ``B = ½ q e^{iφ}``, ``Γ = φ − θ`` it
+becomes the polar flow of Eq. 33::
+
+    a' = −(d/2m) a + c q sin Γ
+    q' = g(q) q + (ω_y F̄/2) a cos Γ,          g(q) = (ω̄_s G/2)(C_L0² − r q²)
+    Γ' = Δ − 3 κ_eff a²/(8 ω_y m) + c (q/a) cos Γ − (ω_y F̄/2)(a/q) sin Γ
+
+Amplitudes ``a`` (of the modal coordinate ``y``) and ``q`` are physical, not divided by ``ε``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+
+import numba
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from vivgym.physics.rom import HEAD, RomParameters, flow_damping
+from vivgym.physics.slowflow.structure import structural_mode
+
+__all__ = [
+    "SLOW_HEAD",
+    "SlowFlowCoefficients",
+    "absorber_amplitude",
+    "absorber_amplitudes",
+    "modal_sums",
+    "pack_slow_vector",
+    "slow_flow_coefficients",
+    "slow_vector_from_rom",
+]
+
+
+@dataclass(frozen=True)
+class SlowFlowCoefficients:
+    """Coefficients of the slow flow (physical units), see the module docstring.
+
+    Attributes
+    ----------
+    omega_y, omega_s : float
+        Linear frequency of the mode and shedding frequency; ``Δ = ω̄_s − ω_y``.
+    modal_mass, kappa_eff : float
+        ``m``, ``κ_eff``.
+    damping_fixed, stall_gain : float
+        ``d = damping_fixed + stall_gain/ω̄_s`` with ``damping_fixed = 2μ̄ b1 + Σ c_p (Y_p −
+        φ_p)²`` and ``stall_gain = 2 f_L ᾱ b1``.
+    lift_gain : float
+        ``f_L b1``.
+    G, C_L0, F, wake_ratio : float
+        Wake parameters and ``r = b12/b1``.
+    wake : bool
+        Van der Pol wake, or fixed harmonic ``B = q0/2`` (sinusoidal lift).
+    q0 : float
+        Harmonic wake amplitude for sinusoidal lift.
+    """
+
+    omega_y: float
+    omega_s: float
+    modal_mass: float
+    damping_fixed: float
+    stall_gain: float
+    kappa_eff: float
+    lift_gain: float
+    G: float
+    C_L0: float
+    F: float
+    wake_ratio: float
+    wake: bool
+    q0: float
+
+    @property
+    def damping(self) -> float:
+        """``d = 2μ̄ b1 + 2 f_L ᾱ b1/ω̄_s + Σ c_p (Y_p − φ_p)²``."""
+        return flow_damping(self.damping_fixed, self.stall_gain, self.omega_s)
+
+    def at_shedding_frequency(self, omega_s: float) -> SlowFlowCoefficients:
+        """The same coefficients at another shedding frequency (stall and wake terms follow)."""
+        return dataclasses.replace(self, omega_s=float(omega_s))
+
+    @property
+    def detuning(self) -> float:
+        """``Δ = ω̄_s − ω_y``."""
+        return self.omega_s - self.omega_y
+
+    @property
+    def coupling(self) -> float:
+        """``c = f_L b1/(2 ω_y m)``: lift on the cable amplitude equation."""
+        return float(self.vector[3])
+
+    @property
+    def decay(self) -> float:
+        """``d/(2m)``: linear decay rate of the cable amplitude."""
+        return float(self.vector[1])
+
+    @property
+    def backbone(self) -> float:
+        """``3 κ_eff/(8 ω_y m)``: the Duffing backbone is ``ω = ω_y + backbone · a²``."""
+        return 3.0 * self.kappa_eff / (8.0 * self.omega_y * self.modal_mass)
+
+    @property
+    def vector(self) -> NDArray[np.float64]:
+        """The flat coefficient vector of :func:`slow_rhs` (layout :data:`SLOW_HEAD`)."""
+        out = np.empty(SLOW_HEAD)
+        pack_slow_vector(self.omega_y, self.omega_s, self.modal_mass, self.damping,
+                         self.kappa_eff, self.lift_gain, self.G, self.C_L0 ** 2,
+                         4.0 * self.wake_ratio, self.F, 1.0 if self.wake else 0.0, self.q0, out)
+        return out
+
+    def wake_gain(self, q: ArrayLike) -> NDArray[np.float64]:
+        """``g(q) = (ω̄_s G/2)(C_L0² − r q²)``: net growth rate of the wake amplitude."""
+        q = np.asarray(q, dtype=float)
+        return 0.5 * self.omega_s * self.G * (self.C_L0 ** 2 - self.wake_ratio * q * q)
+
+
+def slow_flow_coefficients(params: RomParameters, omega_y: float,
+                           q0: float = 0.0) -> SlowFlowCoefficients:
+    """Slow-flow coefficients of the ROM ``params`` about its mode nearest ``omega_y``.
+
+    Parameters
+    ----------
+    params : RomParameters
+        The ROM (basis, absorber settings, flow); the same object the ROM integrates, so
+        retuned absorbers change ``ω_y``, ``φ_p`` and every coefficient consistently.
+    omega_y : float
+        The basis frequency (selects the mode).
+    q0 : float
+        Harmonic wake amplitude (used when ``params.wake`` is false).
+    """
+    omega, _ = structural_mode(params, omega_y)
+    mass, absorber_damping, kappa_eff = modal_sums(params.vector, omega)
+    # params.damping holds 2μ̄ b1 + 2 f_L ᾱ b1/ω̄_s
+    structural = params.damping - params.stall_gain / params.omega_s
+    return SlowFlowCoefficients(
+        omega_y=omega,
+        omega_s=params.omega_s,
+        modal_mass=mass,
+        damping_fixed=structural + absorber_damping,
+        stall_gain=params.stall_gain,
+        kappa_eff=kappa_eff,
+        lift_gain=params.lift_gain,
+        G=params.G,
+        C_L0=params.C_L0,
+        F=params.F,
+        wake_ratio=params.wake_ratio,
+        wake=params.wake,
+        q0=float(q0),
+    )
+
+
+SLOW_HEAD = 10
+"""Length of the slow-flow coefficient vector: 0 Δ, 1 D = d/2m, 2 3κ_eff/(2ω_y m), 3 c,
+4 ω̄_s G/2, 5 C_L0², 6 4r, 7 ω_y F̄/2, 8 wake on (1/0), 9 q0/2."""
+
+
+@numba.njit(cache=True)
+def pack_slow_vector(omega_y: float, omega_s: float, modal_mass: float, damping: float,
+                     kappa_eff: float, lift_gain: float, G: float, C_L0_sq: float,
+                     four_r: float, F: float, wake: float, q0: float, out: NDArray) -> None:
+    """Write the coefficient vector of :func:`slow_rhs` (layout :data:`SLOW_HEAD`) into ``out``
+    from the physical coefficients (``m``, ``d``, ``κ_eff``, ``f_L b1`` …, see
+    :class:`SlowFlowCoefficients`)."""
+    out[0] = omega_s - omega_y
+    out[1] = damping / (2.0 * modal_mass)
+    out[2] = 3.0 * kappa_eff / (2.0 * omega_y * modal_mass)
+    out[3] = lift_gain / (2.0 * omega_y * modal_mass)
+    out[4] = 0.5 * omega_s * G
+    out[5] = C_L0_sq
+    out[6] = four_r
+    out[7] = 0.5 * omega_y * F
+    out[8] = wake
+    out[9] = 0.5 * q0
+
+
+@numba.njit(cache=True)
+def absorber_amplitude(p: NDArray, j: int, omega: float) -> float:
+    """``φ_j = k_j Y_j/(k_j − α2j ω²)``: suspended mass ``j``'s amplitude per unit cable
+    amplitude in the structural mode at ``omega`` of ROM parameters ``p`` (0 if ``k_j = 0``)."""
+    base = HEAD + 5 * j
+    k = p[base + 2]
+    if k == 0.0:
+        return 0.0
+    return k * p[base + 1] * p[base] / (k * p[base + 1] - omega * omega)
+
+
+@numba.njit(cache=True)
+def absorber_amplitudes(p: NDArray, omega: float) -> NDArray:
+    """:func:`absorber_amplitude` of every absorber, shape ``(n,)``."""
+    n = (p.shape[0] - HEAD) // 5
+    out = np.empty(n)
+    for j in range(n):
+        out[j] = absorber_amplitude(p, j, omega)
+    return out
+
+
+@numba.njit(cache=True)
+def modal_sums(p: NDArray, omega: float) -> tuple[float, float, float]:
+    """Modal mass ``m = M + Σ α2p φ_p²``, absorber damping ``Σ c_p (Y_p − φ_p)²`` and
+    ``κ_eff = κ + Σ γ_p (Y_p − φ_p)⁴`` of the structural mode at ``omega`` of ROM parameters
+    ``p`` (``φ_p = k_p Y_p/(k_p − α2p ω²)``)."""
+    n = (p.shape[0] - HEAD) // 5
+    mass = 1.0 / p[0]
+    damping = 0.0
+    kappa = p[3]
+    for j in range(n):
+        base = HEAD + 5 * j
+        phi = absorber_amplitude(p, j, omega)
+        rel = p[base] - phi
+        mass += phi * phi / p[base + 1]
+        damping += p[base + 4] * rel * rel
+        kappa += p[base + 3] * rel * rel * rel * rel
+    return mass, damping, kappa
+
+
+@numba.njit(cache=True)
+def slow_vector_from_rom(p: NDArray, omega_y: float, q0: float, out: NDArray) -> None:
+    """The slow-flow coefficient vector of ROM parameters ``p`` about its mode at ``omega_y``
+    (what :func:`slow_flow_coefficients` gives, as a compiled kernel for the environments)."""
+    mass, absorber_damping, kappa_eff = modal_sums(p, omega_y)
+    pack_slow_vector(omega_y, p[5], mass, p[1] + absorber_damping, kappa_eff, p[4], p[6], p[7],
+                     p[8], p[9], p[10], q0, out)

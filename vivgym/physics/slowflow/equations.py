@@ -1,0 +1,133 @@
+"""Right-hand sides of the slow flow (module docstring of :mod:`vivgym.physics.slowflow`):
+rotating frame ``(Ã, B)``, the wake's frame ``(Re u, Im u, b)`` with its analytic Jacobian, and
+the polar flow ``(a, q, Γ)`` of paper Eq. 33 with its Jacobian.
+"""
+
+from __future__ import annotations
+
+import numba
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from vivgym.physics.slowflow.coefficients import SlowFlowCoefficients
+
+__all__ = [
+    "polar_jacobian",
+    "polar_rhs",
+    "rotating_rhs",
+    "slow_rhs",
+    "wake_frame_jacobian",
+    "wake_frame_rhs",
+]
+
+
+@numba.njit(cache=True)
+def slow_rhs(z: NDArray, k: NDArray, out: NDArray) -> None:
+    """Rotating-frame slow flow ``z' = f(z)``, ``z = (Re Ã, Im Ã, Re B, Im B)``, into ``out``.
+
+    ``Ã' = (−iΔ − D + i k2 |Ã|²) Ã − i c B`` and ``B' = k4 (C_L0² − 4r |B|²) B + k7 Ã``
+    (``B = q0/2`` fixed with sinusoidal lift). No singularity at ``a = 0``.
+    """
+    ar, ai = z[0], z[1]
+    if k[8] > 0.0:
+        br, bi = z[2], z[3]
+    else:
+        br, bi = k[9], 0.0
+    a2 = ar * ar + ai * ai
+    rot = -k[0] + k[2] * a2  # imaginary part of the factor multiplying Ã
+    out[0] = -k[1] * ar - rot * ai + k[3] * bi
+    out[1] = -k[1] * ai + rot * ar - k[3] * br
+    if k[8] > 0.0:
+        gain = k[4] * (k[5] - k[6] * (br * br + bi * bi))
+        out[2] = gain * br + k[7] * ar
+        out[3] = gain * bi + k[7] * ai
+    else:
+        out[2] = 0.0
+        out[3] = 0.0
+
+
+@numba.njit(cache=True)
+def wake_frame_rhs(z: NDArray, k: NDArray, out: NDArray) -> None:
+    """The slow flow in the frame of the wake's phase: ``z = (Re u, Im u, b)`` with
+    ``b = |B| > 0`` and ``u = Ã e^{−i arg B}``.
+
+    The common phase is factored out, so steady states are fixed points (adaptive steps grow
+    without bound near them) and ``a = 0`` is regular; ``b = 0`` is not (use
+    :func:`slow_rhs` there). With ``φ' = k7 Im u / b``:
+    ``u' = (−iΔ − D + i k2 |u|² − iφ') u − i c b``, ``b' = k4 (C_L0² − 4r b²) b + k7 Re u``.
+    Wake model only.
+    """
+    ur, ui, b = z[0], z[1], z[2]
+    phase_rate = k[7] * ui / b
+    rot = -k[0] + k[2] * (ur * ur + ui * ui) - phase_rate
+    out[0] = -k[1] * ur - rot * ui
+    out[1] = -k[1] * ui + rot * ur - k[3] * b
+    out[2] = k[4] * (k[5] - k[6] * b * b) * b + k[7] * ur
+
+
+def rotating_rhs(z: ArrayLike, co: SlowFlowCoefficients) -> NDArray[np.float64]:
+    """:func:`slow_rhs` for states of shape ``(..., 4)`` (``a = 2|Ã|``, ``q = 2|B|``)."""
+    z = np.asarray(z, dtype=float)
+    flat = np.ascontiguousarray(z.reshape(-1, 4))
+    out = np.empty_like(flat)
+    k = co.vector
+    for i in range(len(flat)):
+        slow_rhs(flat[i], k, out[i])
+    return out.reshape(z.shape)
+
+
+def polar_rhs(state: ArrayLike, co: SlowFlowCoefficients) -> NDArray[np.float64]:
+    """The polar slow flow ``(a', q', Γ')`` of Eq. 33 (singular at ``a = 0`` or ``q = 0``).
+
+    With sinusoidal lift ``q`` is fixed at ``q0`` (``q' = 0``) and ``Γ`` is the phase of the
+    lift relative to the cable.
+    """
+    state = np.asarray(state, dtype=float)
+    a, q, gamma = state[..., 0], state[..., 1], state[..., 2]
+    c, half_f = co.coupling, 0.5 * co.omega_y * co.F
+    da = -co.decay * a + c * q * np.sin(gamma)
+    if co.wake:
+        dq = co.wake_gain(q) * q + half_f * a * np.cos(gamma)
+        dphi = -half_f * (a / q) * np.sin(gamma)
+    else:
+        dq = np.zeros_like(q)
+        dphi = np.zeros_like(q)
+    dtheta = -co.detuning + co.backbone * a * a - c * (q / a) * np.cos(gamma)
+    return np.stack([da, dq, dphi - dtheta], axis=-1)
+
+
+def polar_jacobian(state: ArrayLike, co: SlowFlowCoefficients) -> NDArray[np.float64]:
+    """Jacobian of :func:`polar_rhs` by central differences, shape ``(..., 3, 3)``.
+
+    Steps are relative to each coordinate; the polar flow is smooth away from ``a, q = 0``.
+    """
+    state = np.asarray(state, dtype=float)
+    out = np.empty((*state.shape[:-1], 3, 3))
+    for j in range(3):
+        if j < 2:
+            size = 1e-6 * np.maximum(np.abs(state[..., j]), 1e-3)
+        else:
+            size = np.full(state.shape[:-1], 1e-6)
+        plus = state.copy()
+        minus = state.copy()
+        plus[..., j] += size
+        minus[..., j] -= size
+        out[..., :, j] = (polar_rhs(plus, co) - polar_rhs(minus, co)) / (2.0 * size[..., None])
+    return out
+
+
+@numba.njit(cache=True)
+def wake_frame_jacobian(z: NDArray, k: NDArray, jac: NDArray) -> None:
+    """Analytic Jacobian of :func:`~vivgym.physics.slowflow.wake_frame_rhs`."""
+    ur, ui, b = z[0], z[1], z[2]
+    rot = -k[0] + k[2] * (ur * ur + ui * ui) - k[7] * ui / b
+    d_ur, d_ui, d_b = 2.0 * k[2] * ur, 2.0 * k[2] * ui - k[7] / b, k[7] * ui / (b * b)
+    jac[0, 0] = -k[1] - d_ur * ui
+    jac[0, 1] = -rot - d_ui * ui
+    jac[0, 2] = -d_b * ui
+    jac[1, 0] = rot + d_ur * ur
+    jac[1, 1] = -k[1] + d_ui * ur
+    jac[1, 2] = d_b * ur - k[3]
+    jac[2, 0] = k[7]
+    jac[2, 1] = 0.0
+    jac[2, 2] = k[4] * (k[5] - 3.0 * k[6] * b * b)
