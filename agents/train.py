@@ -40,6 +40,7 @@ import yaml
 from vivgym.envs.config import load_env_config
 from vivgym.errors import ConfigError
 from vivgym.resources import resolve_config_path
+from vivgym.validation import check_int
 
 __all__ = ["ALGORITHMS", "LinearSchedule", "TrainSpec", "load_train_spec", "train"]
 
@@ -123,9 +124,7 @@ def _schedules(block: dict[str, Any], key: str) -> dict[str, Any]:
 
 
 def _positive_int(value: object, key: str, *, zero: bool = False) -> int:
-    if not isinstance(value, int) or isinstance(value, bool) or value < (0 if zero else 1):
-        raise ConfigError(f"{key}: must be an integer >= {0 if zero else 1}, got {value!r}")
-    return value
+    return check_int(value, key, 0 if zero else 1)
 
 
 def load_train_spec(config: str | Path, env_id: str | None = None,

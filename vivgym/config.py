@@ -33,6 +33,7 @@ from vivgym.errors import ConfigError
 from vivgym.expressions import evaluate_number
 from vivgym.params import Absorber, Cable, Lift, Scaling, System, Wake
 from vivgym.resources import resolve_config_path
+from vivgym.validation import check_keys, check_mapping
 
 __all__ = [
     "Panel",
@@ -112,26 +113,6 @@ class ParameterSet:
         return out
 
 
-def _require_mapping(data: object, key: str) -> Mapping[str, Any]:
-    if not isinstance(data, Mapping):
-        raise ConfigError(f"{key}: expected a mapping, got {type(data).__name__}")
-    return data
-
-
-def _check_keys(data: Mapping[str, Any], key: str, required: Sequence[str],
-                optional: Sequence[str] = ()) -> None:
-    allowed = set(required) | set(optional)
-    for name in data:
-        if name not in allowed:
-            raise ConfigError(
-                f"{key + '.' if key else ''}{name}: unknown key (allowed: "
-                f"{', '.join(sorted(allowed))})"
-            )
-    for name in required:
-        if name not in data:
-            raise ConfigError(f"{key + '.' if key else ''}{name}: missing required key")
-
-
 def _numbers(data: Mapping[str, Any], key: str, names: Sequence[str]) -> dict[str, float]:
     return {n: evaluate_number(data[n], f"{key}.{n}") for n in names if n in data}
 
@@ -149,15 +130,15 @@ def system_from_dict(data: Mapping[str, Any]) -> System:
     ConfigError
         On unknown or missing keys and invalid values, naming the key.
     """
-    data = _require_mapping(data, "<root>")
-    _check_keys(data, "", ("cable", "wake"), ("absorbers", "scaling", "lift", "mode"))
-    cable = _require_mapping(data["cable"], "cable")
-    _check_keys(cable, "cable", _CABLE_KEYS)
-    wake = _require_mapping(data["wake"], "wake")
-    _check_keys(wake, "wake", _WAKE_KEYS)
+    data = check_mapping(data, "<root>")
+    check_keys(data, "", ("cable", "wake"), ("absorbers", "scaling", "lift", "mode"))
+    cable = check_mapping(data["cable"], "cable")
+    check_keys(cable, "cable", _CABLE_KEYS)
+    wake = check_mapping(data["wake"], "wake")
+    check_keys(wake, "wake", _WAKE_KEYS)
 
-    scaling_data = _require_mapping(data.get("scaling", {}), "scaling")
-    _check_keys(scaling_data, "scaling", (), ("epsilon", "starred"))
+    scaling_data = check_mapping(data.get("scaling", {}), "scaling")
+    check_keys(scaling_data, "scaling", (), ("epsilon", "starred"))
     scaling_kwargs: dict[str, Any] = _numbers(scaling_data, "scaling", ("epsilon",))
     if "starred" in scaling_data:
         scaling_kwargs["starred"] = scaling_data["starred"]
@@ -168,16 +149,16 @@ def system_from_dict(data: Mapping[str, Any]) -> System:
     absorbers = []
     for p, item in enumerate(absorbers_data):
         key = f"absorbers[{p}]"
-        item = _require_mapping(item, key)
-        _check_keys(item, key, _ABSORBER_REQUIRED, _ABSORBER_OPTIONAL)
+        item = check_mapping(item, key)
+        check_keys(item, key, _ABSORBER_REQUIRED, _ABSORBER_OPTIONAL)
         values = _numbers(item, key, _ABSORBER_REQUIRED + _ABSORBER_OPTIONAL)
         try:
             absorbers.append(Absorber(**values))
         except ConfigError as exc:
             raise ConfigError(str(exc).replace("absorber.", f"{key}.", 1)) from None
 
-    lift_data = _require_mapping(data.get("lift", {}), "lift")
-    _check_keys(lift_data, "lift", (), ("model", "q0"))
+    lift_data = check_mapping(data.get("lift", {}), "lift")
+    check_keys(lift_data, "lift", (), ("model", "q0"))
     lift_kwargs: dict[str, Any] = _numbers(lift_data, "lift", ("q0",))
     if "model" in lift_data:
         lift_kwargs["model"] = lift_data["model"]
@@ -269,8 +250,8 @@ def _sigma_list(value: object, key: str) -> tuple[float, ...]:
 
 
 def _sweep(data: object, key: str, system: System) -> Sweep:
-    data = _require_mapping(data, key)
-    _check_keys(data, key, ("parameter", "values"), ("labels",))
+    data = check_mapping(data, key)
+    check_keys(data, key, ("parameter", "values"), ("labels",))
     values = data["values"]
     if not isinstance(values, Sequence) or isinstance(values, str) or not values:
         raise ConfigError(f"{key}.values: expected a non-empty list")
@@ -292,8 +273,8 @@ def parameter_set_from_dict(data: Mapping[str, Any], *, source: str = "") -> Par
     ConfigError
         Naming the first offending key.
     """
-    data = _require_mapping(data, "<root>")
-    _check_keys(data, "", ("cable", "wake"), tuple(set(_SYSTEM_KEYS) | set(_META_KEYS)))
+    data = check_mapping(data, "<root>")
+    check_keys(data, "", ("cable", "wake"), tuple(set(_SYSTEM_KEYS) | set(_META_KEYS)))
     system = system_from_dict({k: v for k, v in data.items() if k in _SYSTEM_KEYS})
     sweep = _sweep(data["sweep"], "sweep", system) if "sweep" in data else None
     sigma = _sigma_list(data["sigma"], "sigma") if "sigma" in data else ()
@@ -306,9 +287,9 @@ def parameter_set_from_dict(data: Mapping[str, Any], *, source: str = "") -> Par
     panels = []
     for i, item in enumerate(data.get("panels", []) or []):
         key = f"panels[{i}]"
-        item = _require_mapping(item, key)
-        _check_keys(item, key, ("label",), ("set", "sweep", "sigma"))
-        overrides = tuple(_require_mapping(item.get("set", {}), f"{key}.set").items())
+        item = check_mapping(item, key)
+        check_keys(item, key, ("label",), ("set", "sweep", "sigma"))
+        overrides = tuple(check_mapping(item.get("set", {}), f"{key}.set").items())
         base = system
         for path, value in overrides:
             base = with_override(base, path, value, key=f"{key}.set.{path}")

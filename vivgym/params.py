@@ -18,24 +18,14 @@ from dataclasses import dataclass, field
 from typing import Literal
 
 from vivgym.errors import ConfigError
+from vivgym.validation import check_number
 
 __all__ = ["Absorber", "Cable", "Lift", "Scaling", "System", "Wake"]
 
 
-def _check(value: float, key: str, *, low: float | None = None, low_open: bool = False,
-           high: float | None = None, high_open: bool = False) -> None:
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise ConfigError(f"{key}: expected a number, got {value!r}")
-    if not math.isfinite(value):
-        raise ConfigError(f"{key}: must be finite, got {value!r}")
-    lo_ok = low is None or (value > low if low_open else value >= low)
-    hi_ok = high is None or (value < high if high_open else value <= high)
-    if not (lo_ok and hi_ok):
-        left = "-inf" if low is None else f"{low:g}"
-        right = "inf" if high is None else f"{high:g}"
-        interval = f"{'(' if low is None or low_open else '['}{left}, {right}" \
-                   f"{')' if high is None or high_open else ']'}"
-        raise ConfigError(f"{key}: must lie in {interval}, got {value!r}")
+def _number(value: float, key: str, **bounds: float | bool) -> None:
+    """A field must hold a finite number within ``bounds`` (:func:`check_number`)."""
+    check_number(value, key, expressions=False, **bounds)
 
 
 @dataclass(frozen=True)
@@ -63,11 +53,11 @@ class Cable:
     alpha: float
 
     def __post_init__(self) -> None:
-        _check(self.s, "cable.s", low=0.0)
-        _check(self.lam, "cable.lam", low=0.0)
-        _check(self.mu, "cable.mu", low=0.0)
-        _check(self.f_L, "cable.f_L", low=0.0)
-        _check(self.alpha, "cable.alpha", low=0.0)
+        _number(self.s, "cable.s", low=0.0)
+        _number(self.lam, "cable.lam", low=0.0)
+        _number(self.mu, "cable.mu", low=0.0)
+        _number(self.f_L, "cable.f_L", low=0.0)
+        _number(self.alpha, "cable.alpha", low=0.0)
 
 
 @dataclass(frozen=True)
@@ -89,9 +79,9 @@ class Wake:
     F: float
 
     def __post_init__(self) -> None:
-        _check(self.G, "wake.G", low=0.0)
-        _check(self.C_L0, "wake.C_L0", low=0.0)
-        _check(self.F, "wake.F", low=0.0)
+        _number(self.G, "wake.G", low=0.0)
+        _number(self.C_L0, "wake.C_L0", low=0.0)
+        _number(self.F, "wake.F", low=0.0)
 
 
 @dataclass(frozen=True)
@@ -130,12 +120,12 @@ class Absorber:
 
     def validate(self, key: str) -> None:
         """Check every field, naming it as ``{key}.{field}`` in errors."""
-        _check(self.xi, f"{key}.xi", low=0.0, low_open=True, high=1.0, high_open=True)
-        _check(self.alpha1, f"{key}.alpha1", low=0.0)
-        _check(self.alpha2, f"{key}.alpha2", low=0.0, low_open=True)
-        _check(self.k, f"{key}.k", low=0.0)
-        _check(self.gamma, f"{key}.gamma", low=0.0)
-        _check(self.c, f"{key}.c", low=0.0)
+        _number(self.xi, f"{key}.xi", low=0.0, low_open=True, high=1.0, high_open=True)
+        _number(self.alpha1, f"{key}.alpha1", low=0.0)
+        _number(self.alpha2, f"{key}.alpha2", low=0.0, low_open=True)
+        _number(self.k, f"{key}.k", low=0.0)
+        _number(self.gamma, f"{key}.gamma", low=0.0)
+        _number(self.c, f"{key}.c", low=0.0)
 
     @property
     def frequency(self) -> float:
@@ -161,7 +151,7 @@ class Scaling:
     starred: bool = False
 
     def __post_init__(self) -> None:
-        _check(self.epsilon, "scaling.epsilon", low=0.0, low_open=True, high=1.0,
+        _number(self.epsilon, "scaling.epsilon", low=0.0, low_open=True, high=1.0,
                high_open=True)
         if not isinstance(self.starred, bool):
             raise ConfigError(f"scaling.starred: expected true or false, got {self.starred!r}")
@@ -186,7 +176,7 @@ class Lift:
     def __post_init__(self) -> None:
         if self.model not in ("wake", "sinusoidal"):
             raise ConfigError(f"lift.model: must be 'wake' or 'sinusoidal', got {self.model!r}")
-        _check(self.q0, "lift.q0", low=0.0)
+        _number(self.q0, "lift.q0", low=0.0)
 
 
 @dataclass(frozen=True)

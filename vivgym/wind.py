@@ -20,7 +20,6 @@ Every draw comes from the ``numpy.random.Generator`` passed in (the environment'
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -29,6 +28,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from vivgym.errors import ConfigError
+from vivgym.validation import check_number
 
 __all__ = ["WIND_KINDS", "WindScenario", "sample_wind", "sample_winds"]
 
@@ -36,9 +36,8 @@ WIND_KINDS = ("constant", "ramp", "ou", "gusts", "replay")
 
 
 def _positive(value: float, key: str, *, allow_zero: bool = False) -> None:
-    if not (math.isfinite(value) and (value >= 0.0 if allow_zero else value > 0.0)):
-        bound = ">= 0" if allow_zero else "> 0"
-        raise ConfigError(f"wind.{key}: must be finite and {bound}, got {value!r}")
+    """``wind.<key>`` must be finite and positive (or zero, if allowed)."""
+    check_number(value, f"wind.{key}", 0.0, low_open=not allow_zero, expressions=False)
 
 
 @dataclass(frozen=True)

@@ -10,7 +10,6 @@ changes one key of the wind and keeps the rest.
 from __future__ import annotations
 
 import copy
-import math
 from collections.abc import Mapping
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -24,6 +23,14 @@ from vivgym.expressions import evaluate_number
 from vivgym.params import System
 from vivgym.physics.slowflow.etd import DEFAULT_STEP_PHASE, MAX_STEP_PHASE
 from vivgym.resources import DEFAULT_ENV_CONFIG, resolve_config_path
+from vivgym.validation import (
+    check_choice,
+    check_flag,
+    check_keys,
+    check_mapping,
+    check_number,
+    with_defaults,
+)
 from vivgym.wind import WindScenario
 
 __all__ = [
@@ -34,52 +41,6 @@ __all__ = [
     "Sensor",
     "load_env_config",
 ]
-
-def _mapping(data: object, key: str) -> Mapping[str, Any]:
-    if not isinstance(data, Mapping):
-        raise ConfigError(f"{key}: expected a mapping, got {type(data).__name__}")
-    return data
-
-
-def _only(data: Mapping[str, Any], key: str, allowed: tuple[str, ...]) -> None:
-    for name in data:
-        if name not in allowed:
-            raise ConfigError(f"{key}.{name}: unknown key (allowed: {', '.join(sorted(allowed))})")
-
-
-def _with_defaults(cls: type, data: Mapping[str, Any], key: str) -> dict[str, Any]:
-    """``data`` over the dataclass ``cls``'s defaults; unknown keys are errors."""
-    _only(data, key, tuple(cls.__dataclass_fields__))
-    return {**asdict(cls()), **data}
-
-
-def _number(value: object, key: str, low: float | None = None, high: float | None = None, *,
-            low_open: bool = False, high_open: bool = False) -> float:
-    number = evaluate_number(value, key)
-    if not math.isfinite(number):
-        raise ConfigError(f"{key}: must be finite, got {value!r}")
-    bad_low = low is not None and (number <= low if low_open else number < low)
-    bad_high = high is not None and (number >= high if high_open else number > high)
-    if bad_low or bad_high:
-        lo = "-inf" if low is None else f"{low:g}"
-        hi = "inf" if high is None else f"{high:g}"
-        interval = f"{'(' if low_open or low is None else '['}{lo}, {hi}" \
-                   f"{')' if high_open or high is None else ']'}"
-        raise ConfigError(f"{key}: must be in {interval}, got {value!r}")
-    return number
-
-
-def _choice(value: object, key: str, allowed: tuple[str, ...]) -> str:
-    if value not in allowed:
-        raise ConfigError(f"{key}: must be one of {', '.join(allowed)}, got {value!r}")
-    return str(value)
-
-
-def _flag(value: object, key: str) -> bool:
-    if not isinstance(value, bool):
-        raise ConfigError(f"{key}: must be true or false, got {value!r}")
-    return value
-
 
 @dataclass(frozen=True)
 class Actuation:
@@ -110,15 +71,15 @@ class Actuation:
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any], key: str) -> Actuation:
-        d = _with_defaults(cls, data, key)
+        d = with_defaults(cls, data, key)
         out = cls(
-            shared=_flag(d["shared"], f"{key}.shared"),
-            mode=_choice(d["mode"], f"{key}.mode", ("setting", "increment")),
-            frequency_range=_number(d["frequency_range"], f"{key}.frequency_range", 0.0, 0.9,
+            shared=check_flag(d["shared"], f"{key}.shared"),
+            mode=check_choice(d["mode"], f"{key}.mode", ("setting", "increment")),
+            frequency_range=check_number(d["frequency_range"], f"{key}.frequency_range", 0.0, 0.9,
                                     low_open=True),
-            damping_min=_number(d["damping_min"], f"{key}.damping_min", 0.0),
-            damping_max=_number(d["damping_max"], f"{key}.damping_max", 0.0, low_open=True),
-            rate_limit=_number(d["rate_limit"], f"{key}.rate_limit", 0.0, 2.0, low_open=True),
+            damping_min=check_number(d["damping_min"], f"{key}.damping_min", 0.0),
+            damping_max=check_number(d["damping_max"], f"{key}.damping_max", 0.0, low_open=True),
+            rate_limit=check_number(d["rate_limit"], f"{key}.rate_limit", 0.0, 2.0, low_open=True),
         )
         if out.damping_min >= out.damping_max:
             raise ConfigError(f"{key}.damping_min: must be below damping_max "
@@ -147,12 +108,12 @@ class Sensor:
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any], key: str) -> Sensor:
-        d = _with_defaults(cls, data, key)
+        d = with_defaults(cls, data, key)
         return cls(
-            position=_number(d["position"], f"{key}.position", 0.0, 1.0, low_open=True,
+            position=check_number(d["position"], f"{key}.position", 0.0, 1.0, low_open=True,
                              high_open=True),
-            frequency_noise=_number(d["frequency_noise"], f"{key}.frequency_noise", 0.0),
-            frequency_range=_number(d["frequency_range"], f"{key}.frequency_range", 0.0, 1.0,
+            frequency_noise=check_number(d["frequency_noise"], f"{key}.frequency_noise", 0.0),
+            frequency_range=check_number(d["frequency_range"], f"{key}.frequency_range", 0.0, 1.0,
                                     low_open=True),
         )
 
@@ -166,9 +127,9 @@ class RewardWeights:
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any], key: str) -> RewardWeights:
-        d = _with_defaults(cls, data, key)
-        return cls(amplitude=_number(d["amplitude"], f"{key}.amplitude", 0.0),
-                   effort=_number(d["effort"], f"{key}.effort", 0.0))
+        d = with_defaults(cls, data, key)
+        return cls(amplitude=check_number(d["amplitude"], f"{key}.amplitude", 0.0),
+                   effort=check_number(d["effort"], f"{key}.effort", 0.0))
 
 
 @dataclass(frozen=True)
@@ -200,17 +161,17 @@ class IntegratorSettings:
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any], key: str) -> IntegratorSettings:
-        d = _with_defaults(cls, data, key)
+        d = with_defaults(cls, data, key)
         spp = d["steps_per_period"]
         if not isinstance(spp, int) or isinstance(spp, bool) or spp < 8:
             raise ConfigError(f"{key}.steps_per_period: must be an integer >= 8, got {spp!r}")
-        return cls(method=_choice(d["method"], f"{key}.method", ("etd", "rosenbrock")),
-                   step_phase=_number(d["step_phase"], f"{key}.step_phase", 0.0, MAX_STEP_PHASE,
-                                      low_open=True),
-                   rtol=_number(d["rtol"], f"{key}.rtol", 1e-13, 1e-2),
-                   atol=_number(d["atol"], f"{key}.atol", 1e-16, 1e-2),
+        return cls(method=check_choice(d["method"], f"{key}.method", ("etd", "rosenbrock")),
+                   step_phase=check_number(d["step_phase"], f"{key}.step_phase", 0.0,
+                                           MAX_STEP_PHASE, low_open=True),
+                   rtol=check_number(d["rtol"], f"{key}.rtol", 1e-13, 1e-2),
+                   atol=check_number(d["atol"], f"{key}.atol", 1e-16, 1e-2),
                    steps_per_period=spp,
-                   precision=_choice(d["precision"], f"{key}.precision",
+                   precision=check_choice(d["precision"], f"{key}.precision",
                                      ("float64", "float32")))
 
 
@@ -218,7 +179,7 @@ _WIND_KEYS = tuple(WindScenario.__dataclass_fields__)
 
 
 def _wind(data: Mapping[str, Any], key: str) -> WindScenario:
-    _only(data, key, _WIND_KEYS)
+    check_keys(data, key, optional=_WIND_KEYS)
     values: dict[str, Any] = {}
     for name, value in data.items():
         if name == "kind":
@@ -317,11 +278,11 @@ class EnvConfig:
     @classmethod
     def from_dict(cls, data: Mapping[str, Any], *, key: str = "env") -> EnvConfig:
         """Validate a configuration mapping (see the module docstring)."""
-        data = _mapping(data, key)
-        _only(data, key, _TOP_KEYS)
+        data = check_mapping(data, key)
+        check_keys(data, key, optional=_TOP_KEYS)
         parameters = str(data.get("parameters", "paper/fig8"))
         system = load_parameter_set(resolve_config_path(parameters, "paper")).system
-        overrides = dict(_mapping(data.get("overrides", {}) or {}, f"{key}.overrides"))
+        overrides = dict(check_mapping(data.get("overrides", {}) or {}, f"{key}.overrides"))
         for path, value in overrides.items():
             system = with_override(system, str(path), value, key=f"{key}.overrides.{path}")
         if system.lift.model != "wake":
@@ -334,32 +295,33 @@ class EnvConfig:
             raise ConfigError(f"{key}.episode_steps: must be an integer >= 1, got {steps!r}")
         scale = data.get("amplitude_scale", "auto")
         if scale != "auto":
-            scale = _number(scale, f"{key}.amplitude_scale", 0.0, low_open=True)
+            scale = check_number(scale, f"{key}.amplitude_scale", 0.0, low_open=True)
         return cls(
             system=system,
             parameters=parameters,
             overrides=overrides,
-            detuning=_number(data.get("detuning", 0.0), f"{key}.detuning"),
-            decision_interval=_number(data.get("decision_interval", 50.0),
+            detuning=check_number(data.get("detuning", 0.0), f"{key}.detuning"),
+            decision_interval=check_number(data.get("decision_interval", 50.0),
                                       f"{key}.decision_interval", 0.0, low_open=True),
-            warmup_time=_number(data.get("warmup_time", 5000.0), f"{key}.warmup_time", 0.0),
+            warmup_time=check_number(data.get("warmup_time", 5000.0), f"{key}.warmup_time", 0.0),
             episode_steps=steps,
-            observation=_choice(data.get("observation", "sensor"), f"{key}.observation",
+            observation=check_choice(data.get("observation", "sensor"), f"{key}.observation",
                                 ("sensor", "full")),
             amplitude_scale=scale,
-            amplitude_limit=_number(data.get("amplitude_limit", 10.0),
+            amplitude_limit=check_number(data.get("amplitude_limit", 10.0),
                                     f"{key}.amplitude_limit", 1.0, low_open=True),
-            lift_scales_with_speed=_flag(data.get("lift_scales_with_speed", False),
+            lift_scales_with_speed=check_flag(data.get("lift_scales_with_speed", False),
                                          f"{key}.lift_scales_with_speed"),
-            sensor=Sensor.from_dict(_mapping(data.get("sensor", {}), f"{key}.sensor"),
+            sensor=Sensor.from_dict(check_mapping(data.get("sensor", {}), f"{key}.sensor"),
                                     f"{key}.sensor"),
-            actuation=Actuation.from_dict(_mapping(data.get("actuation", {}),
+            actuation=Actuation.from_dict(check_mapping(data.get("actuation", {}),
                                                    f"{key}.actuation"), f"{key}.actuation"),
-            reward=RewardWeights.from_dict(_mapping(data.get("reward", {}), f"{key}.reward"),
+            reward=RewardWeights.from_dict(check_mapping(data.get("reward", {}), f"{key}.reward"),
                                            f"{key}.reward"),
-            wind=_wind(_mapping(data.get("wind", {}), f"{key}.wind"), f"{key}.wind"),
+            wind=_wind(check_mapping(data.get("wind", {}), f"{key}.wind"), f"{key}.wind"),
             integrator=IntegratorSettings.from_dict(
-                _mapping(data.get("integrator", {}), f"{key}.integrator"), f"{key}.integrator"),
+                check_mapping(data.get("integrator", {}), f"{key}.integrator"),
+                f"{key}.integrator"),
             description=str(data.get("description", "")),
         )
 
@@ -398,7 +360,7 @@ def load_env_config(config: str | Path | Mapping[str, Any] | EnvConfig | None = 
             return EnvConfig.from_dict(_merge(data, changes))
         except ConfigError as exc:
             raise ConfigError(f"{path}: {exc}") from None
-    return EnvConfig.from_dict(_merge(_mapping(config, "env"), changes))
+    return EnvConfig.from_dict(_merge(check_mapping(config, "env"), changes))
 
 
 def _read_env_file(path: Path, seen: tuple[Path, ...] = ()) -> dict[str, Any]:
@@ -407,7 +369,7 @@ def _read_env_file(path: Path, seen: tuple[Path, ...] = ()) -> dict[str, Any]:
     if path in seen:
         raise ConfigError(f"{path}: extends: circular ({' -> '.join(map(str, seen))})")
     try:
-        data = dict(_mapping(yaml.safe_load(path.read_text()) or {}, str(path)))
+        data = dict(check_mapping(yaml.safe_load(path.read_text()) or {}, str(path)))
     except yaml.YAMLError as exc:
         raise ConfigError(f"{path}: not valid YAML ({exc})") from None
     base = data.pop("extends", None)
