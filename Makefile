@@ -4,7 +4,7 @@
 PYTHON ?= python3
 TORCH_CPU ?= torch==2.13.0
 
-.PHONY: install install-dev demo quick test test-slow lint bench
+.PHONY: install install-dev demo quick test test-slow test-ray lint bench
 
 install:
 	$(PYTHON) -m pip install --quiet "$(TORCH_CPU)"
@@ -28,6 +28,16 @@ quick: install
 test: install-dev
 	$(PYTHON) -m ruff check .
 	$(PYTHON) -m pytest -q -n 2 -m "not slow"
+
+# The Ray path (optional extra vivgym[ray]) in its own virtual environment under build/: ray
+# pins gymnasium 1.2.2, which must not replace the gymnasium of the main environment. Runs the
+# RLlib tests (one PPO iteration per ID with a separate env-runner process).
+RAY_VENV ?= build/venv-ray
+test-ray:
+	$(PYTHON) -m venv $(RAY_VENV)
+	$(RAY_VENV)/bin/python -m pip install --quiet "$(TORCH_CPU)"
+	$(RAY_VENV)/bin/python -m pip install --quiet -e ".[ray,dev]"
+	$(RAY_VENV)/bin/python -m pytest -q -m slow tests/test_workers.py
 
 test-slow: install-dev
 	$(PYTHON) -m pytest -q -m slow
