@@ -8,7 +8,9 @@ is not loaded before they call ``gymnasium.make``.
 from __future__ import annotations
 
 import multiprocessing as mp
+import os
 import queue
+import subprocess
 import sys
 from typing import Any
 
@@ -254,3 +256,34 @@ def test_rllib_qualified_string_and_plain_id_symptom(ray_session) -> None:
     with pytest.raises((IndexError, RuntimeError, gym.error.Error)) as info:
         _tiny_ppo(PLAIN_IDS[1], {}).build_algo()
     print(f"RLlib with the plain ID {PLAIN_IDS[1]!r}: {info.type.__name__}: {info.value}")
+
+
+_FORK_AFTER_KERNELS = """
+import gymnasium as gym, numba, numpy as np
+from stable_baselines3.common.vec_env import SubprocVecEnv
+import vivgym
+rom = gym.make("vivgym/ConductorVIV-v0"); rom.reset(seed=0); rom.step(rom.action_space.sample())
+vec = gym.make_vec("vivgym/ConductorVIVSlowFlow-v0", 8, vectorization_mode="vector_entry_point")
+vec.reset(seed=0); vec.step(vec.action_space.sample())
+for env_id in vivgym.ENV_IDS:
+    envs = gym.make_vec(env_id, 2, vectorization_mode="async")  # default context: fork
+    obs, _ = envs.reset(seed=1)
+    obs, reward, *_ = envs.step(np.zeros(envs.action_space.shape, dtype=np.float32))
+    assert np.isfinite(obs).all() and np.isfinite(reward).all()
+    envs.close()
+sb3 = SubprocVecEnv([lambda: gym.make("vivgym/ConductorVIV-v0")] * 2, start_method="fork")
+sb3.reset()
+sb3.close()
+print("layer", numba.threading_layer())
+"""
+
+
+def test_forked_workers_survive_parallel_kernels_in_the_parent() -> None:
+    """After the parent ran parallel kernels (ROM env, vector env), forked workers (async
+    make_vec with the default fork context, SB3 SubprocVecEnv with fork) step: vivgym asks
+    numba for a fork-safe threading layer (with GNU OpenMP they abort)."""
+    env = {k: v for k, v in os.environ.items() if k != "NUMBA_THREADING_LAYER"}
+    done = subprocess.run([sys.executable, "-c", _FORK_AFTER_KERNELS], capture_output=True,
+                          text=True, timeout=300, env=env)
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert "layer workqueue" in done.stdout or "layer tbb" in done.stdout
