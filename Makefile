@@ -17,7 +17,7 @@ install-dev:
 # The main job (about 15 minutes on 2 cores): best fixed setting, PPO and SAC trained on the
 # slow flow, every policy evaluated on both backends, report in results/main/report.md.
 demo: install
-	vivgym main configs/main.yaml
+	vivgym main configs/main.yaml --overwrite
 
 # A one-minute look at the physics: modes and a steady simulation of the Fig. 8 conductor.
 quick: install

@@ -18,6 +18,7 @@ from typing import Any
 import numpy as np
 import yaml
 
+from vivgym.agents.runs import open_run, write_marker
 from vivgym.errors import ConfigError
 from vivgym.resources import MAIN_CONFIG, resolve_config_path
 
@@ -70,8 +71,12 @@ def _say(message: str) -> None:
 
 
 def run_main(config: str | Path | None = None, *, progress: bool = True,
-             argv: list[str] | None = None, **changes: Any) -> Path:
-    """Run the main job; returns the report's path (module docstring)."""
+             argv: list[str] | None = None, overwrite: bool = False, **changes: Any) -> Path:
+    """Run the main job; returns the report's path (module docstring).
+
+    The output folder must be empty or new unless ``overwrite``; it is complete when its
+    marker ``run.json`` is written, after the report (:mod:`vivgym.agents.runs`).
+    """
     from tqdm import tqdm
 
     from vivgym.agents.baselines import (
@@ -86,8 +91,7 @@ def run_main(config: str | Path | None = None, *, progress: bool = True,
     from vivgym.agents.train import load_agent, load_train_spec, train
 
     cfg = load_main_config(config, **changes)
-    out = Path(cfg["output"])
-    out.mkdir(parents=True, exist_ok=True)
+    out = open_run(cfg["output"], overwrite=overwrite, key="output")
     (out / "config.yaml").write_text(yaml.safe_dump(cfg, sort_keys=False))
     (out / "command.txt").write_text(" ".join(argv if argv is not None else sys.argv) + "\n")
     env_kwargs = {"config": cfg["scenario"]}
@@ -163,6 +167,8 @@ def run_main(config: str | Path | None = None, *, progress: bool = True,
                              "oracle": cfg["oracle"],
                              "total minutes": round((time.perf_counter() - started) / 60, 1)}
     report = write_report(out, results, scenario=cfg["scenario"], context=context)
+    write_marker(out, "main", report=report.name,
+                 minutes=round((time.perf_counter() - started) / 60, 2))
     _say(f"report: {report}")
     for line in report.read_text().splitlines():
         if line.startswith(("- MET", "- MISSED")):

@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import inspect
 import json
+import os
 import shlex
 import sys
 import time
@@ -37,6 +38,7 @@ from typing import Any
 import numpy as np
 import yaml
 
+from vivgym.agents.runs import check_complete, open_run, write_marker
 from vivgym.envs.config import load_env_config
 from vivgym.errors import ConfigError
 from vivgym.resources import resolve_config_path
@@ -186,9 +188,47 @@ def _make_env(spec: TrainSpec, seed: int, n_envs: int):
                         vec_env_cls=DummyVecEnv)
 
 
+def _paired_checkpoints(save_freq: int, path: Path, prefix: str):
+    """SB3's CheckpointCallback, writing each checkpoint as a pair atomically: the
+    VecNormalize statistics first, then the model, each to a temporary name renamed into
+    place (so that an interrupted save leaves the previous checkpoints intact and every
+    ``<prefix>_<n>_steps.zip`` has its ``<prefix>_vecnormalize_<n>_steps.pkl``)."""
+    from stable_baselines3.common.callbacks import CheckpointCallback
+
+    class PairedCheckpoint(CheckpointCallback):
+        def _on_step(self) -> bool:
+            if self.n_calls % self.save_freq == 0:
+                normalizer = self.model.get_vec_normalize_env()
+                if normalizer is not None:
+                    stats = Path(self._checkpoint_path("vecnormalize_", extension="pkl"))
+                    tmp = stats.with_name(f".{stats.name}.tmp")
+                    normalizer.save(str(tmp))
+                    os.replace(tmp, stats)
+                model = Path(self._checkpoint_path(extension="zip"))
+                tmp = model.with_name(f".{model.stem}.tmp.zip")
+                self.model.save(str(tmp))
+                os.replace(tmp, model)
+            return True
+
+    return PairedCheckpoint(save_freq=save_freq, save_path=str(path), name_prefix=prefix)
+
+
+def _previous_evaluations(checkpoint: Path, timesteps: int) -> dict[str, list] | None:
+    """The evaluation history of the run a checkpoint belongs to (``RUN/eval/evaluations.npz``
+    beside ``RUN/checkpoints/``), up to the checkpoint's ``timesteps``."""
+    path = checkpoint.parent.parent / "eval" / "evaluations.npz"
+    if not path.is_file():
+        return None
+    with np.load(path) as data:
+        keep = data["timesteps"] <= timesteps
+        return {"evaluations_timesteps": data["timesteps"][keep].tolist(),
+                "evaluations_results": data["results"][keep].tolist(),
+                "evaluations_length": data["ep_lengths"][keep].tolist()}
+
+
 def train(spec: TrainSpec, run_dir: str | Path, *, seed: int = 0,
           resume: str | Path | None = None, progress: bool = True,
-          argv: list[str] | None = None) -> Path:
+          argv: list[str] | None = None, overwrite: bool = False) -> Path:
     """Train ``spec`` into ``run_dir``; returns the path of the saved model.
 
     Parameters
@@ -196,29 +236,31 @@ def train(spec: TrainSpec, run_dir: str | Path, *, seed: int = 0,
     spec : TrainSpec
         What to train.
     run_dir : path
-        Output folder (created; an existing ``model.zip`` there is overwritten).
+        Output folder (created). A folder that holds anything is refused unless
+        ``overwrite`` (emptied first) or ``resume`` (continued); the run is complete when
+        its marker ``run.json`` is written, last (:mod:`vivgym.agents.runs`).
     seed : int
         Seed of the algorithm, the training envs (``seed + i``) and the evaluation envs
         (``seed + 10_000 + i``).
     resume : path, optional
         A checkpoint (``.zip``) to continue; its ``vecnormalize`` file beside it is loaded too.
-        Training continues until ``spec.n_timesteps`` in total.
+        Training continues until ``spec.n_timesteps`` in total; the evaluation history of
+        the checkpoint's run up to the checkpoint is kept.
     progress : bool
         Show SB3's progress bar.
     argv : list of str, optional
         The command line, saved in ``command.txt``.
+    overwrite : bool
+        Replace a run already in ``run_dir``.
     """
     import torch
-    from stable_baselines3.common.callbacks import (
-        CallbackList,
-        CheckpointCallback,
-        EvalCallback,
-    )
+    from stable_baselines3.common.callbacks import CallbackList, EvalCallback
     from stable_baselines3.common.vec_env import VecNormalize
 
+    if resume is not None and not Path(resume).is_file():
+        raise ConfigError(f"--resume: {resume}: no such checkpoint")
+    run = open_run(run_dir, overwrite=overwrite, resume=resume is not None)
     torch.set_num_threads(1)  # two small MLPs: threads only fight the environments
-    run = Path(run_dir)
-    run.mkdir(parents=True, exist_ok=True)
     (run / "config.yaml").write_text(yaml.safe_dump(spec.to_dict(), sort_keys=False))
     (run / "args.json").write_text(json.dumps({"seed": seed, "resume": str(resume or ""),
                                                "run_dir": str(run)}, indent=2))
@@ -246,28 +288,36 @@ def train(spec: TrainSpec, run_dir: str | Path, *, seed: int = 0,
         eval_env = VecNormalize(eval_env, norm_obs=True, norm_reward=False, training=False)
     callbacks = []
     if spec.eval_freq:
-        callbacks.append(EvalCallback(eval_env, n_eval_episodes=spec.eval_episodes,
-                                      eval_freq=max(spec.eval_freq // spec.n_envs, 1),
-                                      log_path=str(run / "eval"), best_model_save_path=None,
-                                      deterministic=True, verbose=0))
+        evaluation = EvalCallback(eval_env, n_eval_episodes=spec.eval_episodes,
+                                  eval_freq=max(spec.eval_freq // spec.n_envs, 1),
+                                  log_path=str(run / "eval"), best_model_save_path=None,
+                                  deterministic=True, verbose=0)
+        history = _previous_evaluations(Path(resume), done) if resume is not None else None
+        for name, values in (history or {}).items():
+            setattr(evaluation, name, values)
+        callbacks.append(evaluation)
     if spec.checkpoint_freq:
-        callbacks.append(CheckpointCallback(save_freq=max(spec.checkpoint_freq // spec.n_envs, 1),
-                                            save_path=str(run / "checkpoints"),
-                                            name_prefix=spec.algo, save_vecnormalize=True))
+        callbacks.append(_paired_checkpoints(max(spec.checkpoint_freq // spec.n_envs, 1),
+                                             run / "checkpoints", spec.algo))
     remaining = max(spec.n_timesteps - done, 0)
     start = time.perf_counter()
     model.learn(total_timesteps=remaining, callback=CallbackList(callbacks),
                 progress_bar=progress, reset_num_timesteps=resume is None,
                 tb_log_name=spec.algo)
     seconds = time.perf_counter() - start
-    model.save(str(run / "model.zip"))
     if spec.normalize:
-        env.save(str(run / "vecnormalize.pkl"))
+        env.save(str(run / ".vecnormalize.tmp.pkl"))
+        os.replace(run / ".vecnormalize.tmp.pkl", run / "vecnormalize.pkl")
+    model.save(str(run / ".model.tmp.zip"))
+    os.replace(run / ".model.tmp.zip", run / "model.zip")
+    rate = remaining / seconds if seconds > 0 else None
     (run / "training.json").write_text(json.dumps(
         {"timesteps": int(model.num_timesteps), "seconds": seconds,
-         "steps_per_second": remaining / seconds if seconds > 0 else float("nan")}, indent=2))
+         "steps_per_second": rate}, indent=2))
     env.close()
     eval_env.close()
+    write_marker(run, "train", algo=spec.algo, env_id=spec.env_id,
+                 timesteps=int(model.num_timesteps), seed=seed)
     return run / "model.zip"
 
 
@@ -286,10 +336,16 @@ def _checkpoint_stats(checkpoint: Path) -> Path | None:
 
 def load_agent(run_dir: str | Path):
     """A trained agent as a policy with ``predict`` (observations normalised as in training).
+
+    Raises
+    ------
+    ConfigError
+        If ``run_dir`` is not a complete training run (no marker: interrupted or running).
     """
     from stable_baselines3.common.vec_env import VecNormalize
 
     run = Path(run_dir)
+    check_complete(run, "train", key="agent")
     config = yaml.safe_load((run / "config.yaml").read_text())
     cls = _algorithm_class(config["algo"])
     model = cls.load(str(run / "model.zip"), device="cpu")

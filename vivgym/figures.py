@@ -104,7 +104,7 @@ def _time_figure(parameter_set: ParameterSet, path: Path) -> None:
 def draw_figure(name: str, out: Path) -> Path:
     """Draw paper figure ``name`` (e.g. ``"fig8"``) into ``out/name.png``; return the path."""
     path_in = PAPER_DIR / f"{name}.yaml"
-    if not path_in.exists():
+    if name not in available_figures():  # a name, never a path out of configs/paper
         raise ValueError(f"figure: unknown figure {name!r} (available: "
                          f"{', '.join(available_figures())}, all)")
     parameter_set = load_parameter_set(path_in)

@@ -9,8 +9,10 @@ and the main job all validate through these functions.
 from __future__ import annotations
 
 import math
+import os
 from collections.abc import Mapping, Sequence
 from dataclasses import asdict
+from pathlib import Path
 from typing import Any
 
 from vivgym.errors import ConfigError
@@ -23,6 +25,8 @@ __all__ = [
     "check_keys",
     "check_mapping",
     "check_number",
+    "check_output_dir",
+    "check_output_file",
     "interval_text",
     "with_defaults",
 ]
@@ -119,3 +123,27 @@ def with_defaults(cls: type, data: Mapping[str, Any], key: str) -> dict[str, Any
     """``data`` over the dataclass ``cls``'s defaults; unknown keys are errors."""
     check_keys(data, key, optional=tuple(cls.__dataclass_fields__))
     return {**asdict(cls()), **data}
+
+
+def check_output_dir(path: str | Path, key: str) -> Path:
+    """A folder that outputs can be written to: created if missing (before any compute, so that
+    a bad path fails at once, not after the work)."""
+    folder = Path(path)
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise ConfigError(f"{key}: cannot create {folder} ({exc.strerror})") from None
+    if not folder.is_dir() or not os.access(folder, os.W_OK | os.X_OK):
+        raise ConfigError(f"{key}: {folder} is not a writable folder")
+    return folder
+
+
+def check_output_file(path: str | Path, key: str) -> Path:
+    """A file path whose folder is writable (created if missing) and that is not a folder."""
+    file = Path(path)
+    if file.is_dir():
+        raise ConfigError(f"{key}: {file} is a folder, expected a file name")
+    if file.exists() and not os.access(file, os.W_OK):
+        raise ConfigError(f"{key}: {file} exists and is not writable")
+    check_output_dir(file.parent, key)
+    return file

@@ -1,6 +1,6 @@
 """``vivgym train | evaluate | main``: SB3 agents, baselines and the fixed-vs-adaptive report.
 
-The code lives in the top-level ``agents`` package (``agents/``) of the repository.
+The code lives in :mod:`vivgym.agents` (the checkout's ``agents/`` folder).
 """
 
 from __future__ import annotations
@@ -8,6 +8,9 @@ from __future__ import annotations
 import argparse
 import json
 from pathlib import Path
+
+from vivgym.errors import ConfigError
+from vivgym.validation import check_output_dir
 
 __all__ = ["add_parsers"]
 
@@ -24,7 +27,7 @@ def _train(args: argparse.Namespace) -> int:
     print(f"training {spec.algo.upper()} on {spec.env_id} for {spec.n_timesteps} steps "
           f"({spec.n_envs} envs) into {run_dir}", flush=True)
     model = train(spec, run_dir, seed=args.seed, resume=args.resume,
-                  progress=not args.no_progress, argv=args.argv)
+                  progress=not args.no_progress, argv=args.argv, overwrite=args.overwrite)
     print(f"saved {model} (normalisation, config, logs beside it)")
     return 0
 
@@ -44,6 +47,10 @@ def _evaluate(args: argparse.Namespace) -> int:
     from vivgym.agents.report import write_report
     from vivgym.agents.train import load_agent
 
+    check_output_dir(args.out, "--out")
+    if args.best_fixed and not Path(args.best_fixed).is_file():
+        raise ConfigError(f"--best-fixed: {args.best_fixed}: no such file")
+    agents = [load_agent(run) for run in args.agent]  # refuses incomplete runs, before work
     env_kwargs = {"config": args.scenario}
     slow_id, rom_id = vivgym.ENV_IDS[1], vivgym.ENV_IDS[0]
     probe = gym.make(slow_id, **env_kwargs).unwrapped
@@ -67,7 +74,7 @@ def _evaluate(args: argparse.Namespace) -> int:
         else:
             raise ValueError(f"--baselines: unknown baseline {name!r} (allowed: nominal, "
                              "best-fixed, oracle, random)")
-    policies += [load_agent(run) for run in args.agent]
+    policies += agents
     if not policies:
         raise ValueError("nothing to evaluate: give --baselines and/or --agent")
     backends = {"slowflow": [slow_id], "rom": [rom_id], "both": [slow_id, rom_id]}[args.backend]
@@ -89,7 +96,8 @@ def _main(args: argparse.Namespace) -> int:
     from vivgym.agents.main_job import run_main
 
     changes = {"output": args.output} if args.output else {}
-    run_main(args.config, progress=not args.no_progress, argv=args.argv, **changes)
+    run_main(args.config, progress=not args.no_progress, argv=args.argv,
+             overwrite=args.overwrite, **changes)
     return 0
 
 
@@ -102,7 +110,10 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--timesteps", type=int, default=None, help="override n_timesteps")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--run-dir", default=None, help="output folder (default results/...)")
-    p.add_argument("--resume", default=None, help="checkpoint .zip to continue from")
+    p.add_argument("--resume", default=None, help="checkpoint .zip to continue from (into "
+                   "--run-dir, which may be the checkpoint's own run)")
+    p.add_argument("--overwrite", action="store_true",
+                   help="replace a run already in --run-dir")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(run=_train)
 
@@ -127,5 +138,7 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
     p.add_argument("config", nargs="?", default=None, help="main-job config "
                    "(default configs/main.yaml)")
     p.add_argument("--output", default=None, help="override the output folder")
+    p.add_argument("--overwrite", action="store_true",
+                   help="replace a main-job run already in the output folder")
     p.add_argument("--no-progress", action="store_true", help="no progress bars")
     p.set_defaults(run=_main)

@@ -9,11 +9,14 @@ from pathlib import Path
 from vivgym.comparison import compare
 from vivgym.config import load_parameter_set
 from vivgym.plotting import plot_comparison
+from vivgym.validation import check_output_file
 
 __all__ = ["add_parser"]
 
 
 def _run(args: argparse.Namespace) -> int:
+    if args.plot:
+        check_output_file(args.plot, "--plot")
     parameter_set = load_parameter_set(args.config)
     result = compare(parameter_set.system, args.sigma, duration=args.duration)
     summary = result.summary()

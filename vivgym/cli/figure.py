@@ -6,13 +6,20 @@ import argparse
 import time
 from pathlib import Path
 
+from vivgym.errors import ConfigError
 from vivgym.figures import available_figures, draw_figure
+from vivgym.validation import check_output_dir
 
 __all__ = ["add_parser"]
 
 
 def _run(args: argparse.Namespace) -> int:
     names = available_figures() if args.name == "all" else [args.name]
+    unknown = [n for n in names if n not in available_figures()]
+    if unknown:
+        raise ConfigError(f"figure: unknown figure {unknown[0]!r} (available: "
+                          f"{', '.join(available_figures())}, all)")
+    check_output_dir(args.out, "--out")
     for name in names:
         started = time.perf_counter()
         path = draw_figure(name, Path(args.out))

@@ -11,11 +11,14 @@ import numpy as np
 from vivgym.config import load_parameter_set
 from vivgym.curves import curve_for, curve_points
 from vivgym.plotting import plot_curves
+from vivgym.validation import check_output_file
 
 __all__ = ["add_parser"]
 
 
 def _run(args: argparse.Namespace) -> int:
+    if args.plot:
+        check_output_file(args.plot, "--plot")
     parameter_set = load_parameter_set(args.config)
     system = parameter_set.system
     default = parameter_set.sigma_range or (-300.0, 300.0)

@@ -15,6 +15,7 @@ from vivgym.physics.basis import modal_basis
 from vivgym.physics.response import harmonic_envelope
 from vivgym.plotting import pyplot, save_figure
 from vivgym.simulation import SimulationResult, simulate_steady
+from vivgym.validation import check_output_file
 
 __all__ = ["add_parser", "plot_time_history"]
 
@@ -59,6 +60,8 @@ def plot_time_history(result: SimulationResult, y_midspan: float, path: Path,
 
 
 def _run(args: argparse.Namespace) -> int:
+    if args.plot:
+        check_output_file(args.plot, "--plot")
     parameter_set = load_parameter_set(args.config)
     system = parameter_set.system
     started = time.perf_counter()
