@@ -20,6 +20,7 @@ import yaml
 
 from vivgym.errors import ConfigError
 from vivgym.resources import MAIN_CONFIG, resolve_config_path
+from vivgym.yamlio import load_yaml
 
 __all__ = ["MAIN_CONFIG", "load_main_config", "run_main"]
 
@@ -37,7 +38,10 @@ def load_main_config(path: str | Path | None = None, **changes: Any) -> dict[str
     """The validated main-job configuration (defaults, then the file, then ``changes``)."""
     data: dict[str, Any] = json.loads(json.dumps(_DEFAULTS))
     source = resolve_config_path(path or MAIN_CONFIG)
-    given = yaml.safe_load(source.read_text()) or {}
+    given = load_yaml(source)
+    given = {} if given is None else given
+    if not isinstance(given, dict):
+        raise ConfigError(f"{source}: expected a mapping of keys, got {type(given).__name__}")
     for key, value in {**given, **changes}.items():
         if key not in _DEFAULTS:
             raise ConfigError(f"{source}: {key}: unknown key (allowed: "

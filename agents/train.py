@@ -41,8 +41,10 @@ from vivgym.envs.config import load_env_config
 from vivgym.errors import ConfigError
 from vivgym.resources import resolve_config_path
 from vivgym.validation import check_int
+from vivgym.yamlio import load_yaml
 
-__all__ = ["ALGORITHMS", "LinearSchedule", "TrainSpec", "load_train_spec", "train"]
+__all__ = ["ALGORITHMS", "LinearSchedule", "TrainSpec", "check_agent_dir", "load_agent",
+           "load_train_spec", "train"]
 
 ALGORITHMS = ("ppo", "sac")
 _OWN_KEYS = ("n_envs", "n_timesteps", "policy", "normalize", "env_kwargs", "eval_freq",
@@ -133,7 +135,8 @@ def load_train_spec(config: str | Path, env_id: str | None = None,
     (default: the file's only or first environment). ``overrides`` replace keys of the block
     (``n_timesteps=1000``). Unknown keys are errors naming the key."""
     path = resolve_config_path(config, "agents")
-    data = yaml.safe_load(path.read_text()) or {}
+    data = load_yaml(path)
+    data = {} if data is None else data
     if not isinstance(data, dict):
         raise ConfigError(f"{path}: expected a mapping")
     algo = data.get("algo")
@@ -284,13 +287,43 @@ def _checkpoint_stats(checkpoint: Path) -> Path | None:
     return candidate if candidate.exists() else None
 
 
+def check_agent_dir(run_dir: str | Path) -> dict[str, Any]:
+    """The saved ``config.yaml`` of a run folder, checked without loading the model: the
+    folder, its ``config.yaml`` (a mapping with ``algo``, ``env_id``, ``env_kwargs``),
+    ``model.zip`` and, if normalised, ``vecnormalize.pkl`` must exist. Raises
+    :class:`ConfigError` naming the folder and what is missing."""
+    run = Path(run_dir)
+    if not run.is_dir():
+        raise ConfigError(f"{run}: no such agent run folder")
+    if not (run / "config.yaml").is_file():
+        raise ConfigError(f"{run}: not an agent run folder (no config.yaml; train one with "
+                          "'vivgym train')")
+    config = load_yaml(run / "config.yaml")
+    source = run / "config.yaml"
+    if not isinstance(config, dict):
+        raise ConfigError(f"{source}: expected a mapping, got {type(config).__name__}")
+    if config.get("algo") not in ALGORITHMS:
+        raise ConfigError(f"{source}: algo: must be one of {', '.join(ALGORITHMS)}, got "
+                          f"{config.get('algo')!r}")
+    if not isinstance(config.get("env_id"), str):
+        raise ConfigError(f"{source}: env_id: missing or not a string")
+    if not isinstance(config.get("env_kwargs", {}) or {}, dict):
+        raise ConfigError(f"{source}: env_kwargs: expected a mapping")
+    config["env_kwargs"] = config.get("env_kwargs", {}) or {}
+    needed = ["model.zip"] + (["vecnormalize.pkl"] if config.get("normalize", True) else [])
+    for name in needed:
+        if not (run / name).is_file():
+            raise ConfigError(f"{run}: {name}: missing (an unfinished or damaged run?)")
+    return config
+
+
 def load_agent(run_dir: str | Path):
     """A trained agent as a policy with ``predict`` (observations normalised as in training).
     """
     from stable_baselines3.common.vec_env import VecNormalize
 
     run = Path(run_dir)
-    config = yaml.safe_load((run / "config.yaml").read_text())
+    config = check_agent_dir(run)
     cls = _algorithm_class(config["algo"])
     model = cls.load(str(run / "model.zip"), device="cpu")
     stats = None

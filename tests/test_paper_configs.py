@@ -18,6 +18,7 @@ import yaml
 from vivgym.config import ParameterSet, load_parameter_set
 from vivgym.errors import ConfigError
 from vivgym.params import System
+from vivgym.yamlio import load_yaml
 
 PI4 = math.pi ** 4
 ROOT = Path(__file__).resolve().parents[1]
@@ -33,7 +34,7 @@ def load(n: int) -> ParameterSet:
 
 
 def raw(n: int) -> dict[str, Any]:
-    return yaml.safe_load((PAPER / f"fig{n}.yaml").read_text())
+    return load_yaml(PAPER / f"fig{n}.yaml")
 
 
 def approx(x: float) -> Any:

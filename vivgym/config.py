@@ -27,13 +27,12 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from vivgym.errors import ConfigError
 from vivgym.expressions import evaluate_number
 from vivgym.params import Absorber, Cable, Lift, Scaling, System, Wake
 from vivgym.resources import resolve_config_path
 from vivgym.validation import check_keys, check_mapping
+from vivgym.yamlio import load_yaml
 
 __all__ = [
     "Panel",
@@ -332,14 +331,7 @@ def load_parameter_set(path: str | Path) -> ParameterSet:
     if not path.is_file():
         with contextlib.suppress(ConfigError):  # if not found: reported below, as given
             path = resolve_config_path(path, "paper")
-    try:
-        text = path.read_text()
-    except OSError as exc:
-        raise ConfigError(f"{path}: cannot read the file ({exc.strerror})") from None
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        raise ConfigError(f"{path}: not valid YAML ({exc})") from None
+    data = load_yaml(path)
     try:
         return parameter_set_from_dict(data if data is not None else {}, source=str(path))
     except ConfigError as exc:

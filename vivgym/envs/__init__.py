@@ -11,11 +11,11 @@ def register_envs() -> None:
     """Register both IDs with Gymnasium (idempotent); ``max_episode_steps`` is the default
     configuration's ``episode_steps``."""
     import gymnasium as gym
-    import yaml
 
     from vivgym.resources import DEFAULT_ENV_CONFIG
+    from vivgym.yamlio import load_yaml
 
-    episode_steps = int(yaml.safe_load(DEFAULT_ENV_CONFIG.read_text())["episode_steps"])
+    episode_steps = int(load_yaml(DEFAULT_ENV_CONFIG)["episode_steps"])
 
     targets = {
         "vivgym/ConductorVIV-v0": ("ConductorVIVEnv", "ConductorVIVVectorEnv"),

@@ -15,8 +15,6 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from vivgym.config import load_parameter_set, with_override
 from vivgym.errors import ConfigError
 from vivgym.expressions import evaluate_number
@@ -32,6 +30,7 @@ from vivgym.validation import (
     with_defaults,
 )
 from vivgym.wind import WindScenario
+from vivgym.yamlio import load_yaml
 
 __all__ = [
     "Actuation",
@@ -368,10 +367,7 @@ def _read_env_file(path: Path, seen: tuple[Path, ...] = ()) -> dict[str, Any]:
     under this file's)."""
     if path in seen:
         raise ConfigError(f"{path}: extends: circular ({' -> '.join(map(str, seen))})")
-    try:
-        data = dict(check_mapping(yaml.safe_load(path.read_text()) or {}, str(path)))
-    except yaml.YAMLError as exc:
-        raise ConfigError(f"{path}: not valid YAML ({exc})") from None
+    data = dict(check_mapping(load_yaml(path) or {}, str(path)))
     base = data.pop("extends", None)
     if base is None:
         return data
