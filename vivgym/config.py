@@ -195,7 +195,13 @@ def with_override(system: System, path: str, value: Any, *, key: str | None = No
     """
     key = key or path
     if path == "mode":
-        return dataclasses.replace(system, mode=int(evaluate_number(value, key)))
+        number = evaluate_number(value, key)
+        if number != int(number):
+            raise ConfigError(f"{key}: mode must be an integer, got {value!r}")
+        try:
+            return dataclasses.replace(system, mode=int(number))
+        except ConfigError as exc:
+            raise ConfigError(f"{key}: {exc}") from None
     if path == "lift.model":  # the one non-numeric override (paper Fig. 7: wake vs sinusoid)
         try:
             return dataclasses.replace(system, lift=dataclasses.replace(system.lift, model=value))

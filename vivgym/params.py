@@ -17,10 +17,21 @@ import math
 from dataclasses import dataclass, field
 from typing import Literal
 
-from vivgym.errors import ConfigError
+from vivgym.errors import ConfigError, shown
 from vivgym.validation import check_number
 
-__all__ = ["Absorber", "Cable", "Lift", "Scaling", "System", "Wake"]
+__all__ = ["MAX_MODE", "MAX_S", "Absorber", "Cable", "Lift", "Scaling", "System", "Wake"]
+
+MAX_S = 1.0e4
+"""Largest tension parameter ``s`` accepted. The mode solver was measured accurate far beyond
+it (bare-cable frequencies within 3e-16 relative, finite mode integrals, up to ``s = 1e6``);
+real conductors have ``s`` of a few hundred at most, so ``1e4`` keeps a margin on both sides
+while refusing values (``1e300``) whose frequencies overflow."""
+
+MAX_MODE = 20
+"""Highest coupled mode the reduced models accept: the single-mode Galerkin ROM is meant for
+the lowest modes (the paper uses 1; the tests go to 4), and a shedding period shrinks as
+``1/mode²``, so the simulated cost of a fixed time grows with ``mode²``."""
 
 
 def _number(value: float, key: str, **bounds: float | bool) -> None:
@@ -35,7 +46,7 @@ class Cable:
     Parameters
     ----------
     s : float
-        Tension parameter ``s = sqrt(T L² / (2 EI))`` [-], ``s ≥ 0``.
+        Tension parameter ``s = sqrt(T L² / (2 EI))`` [-], in ``[0, 1e4]`` (:data:`MAX_S`).
     lam : float
         Mid-plane stretching coefficient ``λ = 1 − 2 s² r²/L²`` [-], ``λ ≥ 0``.
     mu : float
@@ -53,7 +64,7 @@ class Cable:
     alpha: float
 
     def __post_init__(self) -> None:
-        _number(self.s, "cable.s", low=0.0)
+        _number(self.s, "cable.s", low=0.0, high=MAX_S)
         _number(self.lam, "cable.lam", low=0.0)
         _number(self.mu, "cable.mu", low=0.0)
         _number(self.f_L, "cable.f_L", low=0.0)
@@ -194,7 +205,8 @@ class System:
     lift : Lift
         Lift model.
     mode : int
-        Which coupled linear mode (1 = lowest nonzero frequency) the reduced models use.
+        Which coupled linear mode (1 = lowest nonzero frequency) the reduced models use, in
+        ``[1, 20]`` (:data:`MAX_MODE`).
     """
 
     cable: Cable
@@ -216,8 +228,10 @@ class System:
                     f"absorbers[{p}].xi: positions must be strictly increasing, got "
                     f"{self.absorbers[p].xi!r} after {self.absorbers[p - 1].xi!r}"
                 )
-        if isinstance(self.mode, bool) or not isinstance(self.mode, int) or self.mode < 1:
-            raise ConfigError(f"mode: must be an integer >= 1, got {self.mode!r}")
+        if isinstance(self.mode, bool) or not isinstance(self.mode, int) \
+                or not 1 <= self.mode <= MAX_MODE:
+            raise ConfigError(f"mode: must be an integer in [1, {MAX_MODE}], got "
+                              f"{shown(self.mode)}")
 
     @property
     def n_absorbers(self) -> int:

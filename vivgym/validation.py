@@ -13,7 +13,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import asdict
 from typing import Any
 
-from vivgym.errors import ConfigError
+from vivgym.errors import ConfigError, shown
 from vivgym.expressions import evaluate_number
 
 __all__ = [
@@ -58,39 +58,39 @@ def check_number(value: object, key: str, low: float | None = None, high: float 
         (a dataclass field must hold a number).
     """
     if not expressions and isinstance(value, str):
-        raise ConfigError(f"{key}: expected a number, got {value!r}")
+        raise ConfigError(f"{key}: expected a number, got {shown(value)}")
     number = evaluate_number(value, key)
     if not math.isfinite(number):
-        raise ConfigError(f"{key}: must be finite, got {value!r}")
+        raise ConfigError(f"{key}: must be finite, got {shown(value)}")
     bad_low = low is not None and (number <= low if low_open else number < low)
     bad_high = high is not None and (number >= high if high_open else number > high)
     if bad_low or bad_high:
         interval = interval_text(low, high, low_open=low_open, high_open=high_open)
-        raise ConfigError(f"{key}: must be in {interval}, got {value!r}")
+        raise ConfigError(f"{key}: must be in {interval}, got {shown(value)}")
     return number
 
 
 def check_int(value: object, key: str, low: int = 1, high: int | None = None) -> int:
     """``value`` as an integer in ``[low, high]`` (booleans and floats are refused)."""
     if isinstance(value, bool) or not isinstance(value, int):
-        raise ConfigError(f"{key}: must be an integer >= {low}, got {value!r}")
+        raise ConfigError(f"{key}: must be an integer >= {low}, got {shown(value)}")
     if value < low or (high is not None and value > high):
         interval = interval_text(low, high)
-        raise ConfigError(f"{key}: must be an integer in {interval}, got {value!r}")
+        raise ConfigError(f"{key}: must be an integer in {interval}, got {shown(value)}")
     return value
 
 
 def check_choice(value: object, key: str, allowed: Sequence[str]) -> str:
     """``value`` if it is one of ``allowed``."""
     if value not in allowed:
-        raise ConfigError(f"{key}: must be one of {', '.join(allowed)}, got {value!r}")
+        raise ConfigError(f"{key}: must be one of {', '.join(allowed)}, got {shown(value)}")
     return str(value)
 
 
 def check_flag(value: object, key: str) -> bool:
     """``value`` if it is a boolean (YAML ``true``/``false``)."""
     if not isinstance(value, bool):
-        raise ConfigError(f"{key}: must be true or false, got {value!r}")
+        raise ConfigError(f"{key}: must be true or false, got {shown(value)}")
     return value
 
 

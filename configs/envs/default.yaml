@@ -7,12 +7,12 @@ description: >-
 parameters: paper/fig8          # the parameter set (configs/paper/fig8.yaml)
 overrides: {}                   # dotted parameter overrides, e.g. {absorbers.gamma: 10}
 detuning: 0.0                   # sigma_0: reference shedding frequency omega_y + eps^2 sigma_0
-decision_interval: 50.0         # tau between decisions (about 94 shedding periods)
-warmup_time: 5000.0             # vibration with the nominal absorbers before the first decision
-episode_steps: 200              # decisions per episode (registered max_episode_steps)
+decision_interval: 50.0         # tau between decisions (about 94 shedding periods); [1, 1e4]
+warmup_time: 5000.0             # vibration with the nominal absorbers before the first decision; [0, 1e5]
+episode_steps: 200              # decisions per episode (registered max_episode_steps); [1, 1e5]
 observation: sensor             # sensor | full
 amplitude_scale: auto           # a_ref: nominal steady sensor amplitude at the reference wind
-amplitude_limit: 10.0           # terminate above this many a_ref
+amplitude_limit: 10.0           # terminate above this many a_ref; (1, 1e3]
 lift_scales_with_speed: false   # lift (f_L) proportional to u^2
 sensor:
   position: 0.5                 # xi of the displacement sensor
@@ -25,7 +25,7 @@ actuation:
   damping_min: 0.0              # c_p range, multiples of nominal
   damping_max: 3.0
   rate_limit: 0.25              # largest change of a normalised setting per decision
-reward:
+reward:                         # each weight in [0, 1e6]: |reward| <= 1e9 + 4e6, always finite
   amplitude: 1.0
   effort: 0.05
 wind:
@@ -38,5 +38,5 @@ integrator:
   step_phase: 1.0               # etd: largest turn (rad) of the fastest rate per step
   rtol: 1.0e-4                  # rosenbrock tolerances
   atol: 1.0e-8
-  steps_per_period: 20          # ROM (Lawson)
+  steps_per_period: 20          # ROM (Lawson); [8, 1000]
   precision: float64            # ROM vector envs: float64 | float32

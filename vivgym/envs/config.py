@@ -24,6 +24,7 @@ from vivgym.resources import DEFAULT_ENV_CONFIG, resolve_config_path
 from vivgym.validation import (
     check_choice,
     check_flag,
+    check_int,
     check_keys,
     check_mapping,
     check_number,
@@ -33,6 +34,7 @@ from vivgym.wind import WindScenario
 from vivgym.yamlio import load_yaml
 
 __all__ = [
+    "LIMITS",
     "Actuation",
     "EnvConfig",
     "IntegratorSettings",
@@ -40,6 +42,33 @@ __all__ = [
     "Sensor",
     "load_env_config",
 ]
+
+LIMITS: dict[str, tuple[float, float]] = {
+    "decision_interval": (1.0, 1.0e4),
+    "warmup_time": (0.0, 1.0e5),
+    "episode_steps": (1, 100_000),
+    "amplitude_limit": (1.0, 1.0e3),
+    "reward.amplitude": (0.0, 1.0e6),
+    "reward.effort": (0.0, 1.0e6),
+    "integrator.steps_per_period": (8, 1000),
+}
+"""Bounds of the keys whose cost grows with their value, and of the reward weights.
+
+``decision_interval`` at least 1 (about two shedding periods: an amplitude needs one), at
+most 1e4 (200 times the default; a ROM decision then spans about 2·10⁴ periods);
+``warmup_time`` at most 1e5 (20 times the default); ``episode_steps`` at most 1e5 (the wind of
+an episode is drawn in advance, one value per decision); ``integrator.steps_per_period`` in
+``[8, 1000]``. Rewards are always finite: the amplitude term is charged at most at
+``amplitude_limit`` (≤ 1e3) and ``mean(Δs²) ≤ 4`` (settings in ``[−1, 1]``), so
+``|reward| ≤ amplitude·amplitude_limit + 4·effort ≤ 1e9 + 4e6`` with both weights ≤ 1e6."""
+
+
+def _bounded(data: Mapping[str, Any], name: str, key: str, default: float,
+             **bounds: bool) -> float:
+    low, high = LIMITS[name]
+    leaf = name.rpartition(".")[2]
+    return check_number(data.get(leaf, default), f"{key}.{leaf}", low, high, **bounds)
+
 
 @dataclass(frozen=True)
 class Actuation:
@@ -119,7 +148,8 @@ class Sensor:
 
 @dataclass(frozen=True)
 class RewardWeights:
-    """Weights of the reward terms (``reward = −amplitude·a/a_ref − effort·mean(Δs²)``)."""
+    """Weights of the reward terms (``reward = −amplitude·a/a_ref − effort·mean(Δs²)``),
+    each in ``[0, 1e6]`` so that every reward is finite (see :data:`LIMITS`)."""
 
     amplitude: float = 1.0
     effort: float = 0.05
@@ -127,8 +157,8 @@ class RewardWeights:
     @classmethod
     def from_dict(cls, data: Mapping[str, Any], key: str) -> RewardWeights:
         d = with_defaults(cls, data, key)
-        return cls(amplitude=check_number(d["amplitude"], f"{key}.amplitude", 0.0),
-                   effort=check_number(d["effort"], f"{key}.effort", 0.0))
+        return cls(amplitude=_bounded(d, "reward.amplitude", key, 1.0),
+                   effort=_bounded(d, "reward.effort", key, 0.05))
 
 
 @dataclass(frozen=True)
@@ -146,7 +176,7 @@ class IntegratorSettings:
     rtol, atol : float
         Tolerances of the Rosenbrock method.
     steps_per_period : int
-        Lawson steps per shedding period of the ROM (≥ 8).
+        Lawson steps per shedding period of the ROM, in ``[8, 1000]``.
     precision : {"float64", "float32"}
         Arithmetic of the ROM's vector environment.
     """
@@ -161,9 +191,8 @@ class IntegratorSettings:
     @classmethod
     def from_dict(cls, data: Mapping[str, Any], key: str) -> IntegratorSettings:
         d = with_defaults(cls, data, key)
-        spp = d["steps_per_period"]
-        if not isinstance(spp, int) or isinstance(spp, bool) or spp < 8:
-            raise ConfigError(f"{key}.steps_per_period: must be an integer >= 8, got {spp!r}")
+        spp = check_int(d["steps_per_period"], f"{key}.steps_per_period",
+                        *LIMITS["integrator.steps_per_period"])
         return cls(method=check_choice(d["method"], f"{key}.method", ("etd", "rosenbrock")),
                    step_phase=check_number(d["step_phase"], f"{key}.step_phase", 0.0,
                                            MAX_STEP_PHASE, low_open=True),
@@ -218,20 +247,20 @@ class EnvConfig:
         ``σ0``: the reference shedding frequency is ``ω_ref = ω_y + ε² σ0`` (``ω_y``: the
         nominal structure's frequency); the wind speed ``u`` scales it, ``ω̄_s = u ω_ref``.
     decision_interval : float
-        Time ``T`` (nondimensional ``τ``) between decisions, ``> 0``.
+        Time ``T`` (nondimensional ``τ``) between decisions, in ``[1, 1e4]``.
     warmup_time : float
         Time the nominal system vibrates at the initial wind before the first decision
-        (``≥ 0``): episodes start from the vibration the fixed absorber lets develop.
+        (in ``[0, 1e5]``): episodes start from the vibration the fixed absorber lets develop.
     episode_steps : int
-        Decisions per episode (the registered ``max_episode_steps``).
+        Decisions per episode (the registered ``max_episode_steps``), in ``[1, 1e5]``.
     observation : {"sensor", "full"}
         Sensor readings only, or with the slow state ``(a, q, Γ)`` and the true detuning.
     amplitude_scale : float or "auto"
         ``a_ref``, the physical sensor amplitude that normalises observations and rewards;
         ``auto``: the nominal system's steady amplitude at the reference wind.
     amplitude_limit : float
-        Physical limit, in multiples of ``a_ref``: the episode terminates when the sensor
-        amplitude exceeds it.
+        Physical limit, in multiples of ``a_ref``, in ``(1, 1e3]``: the episode terminates when
+        the sensor amplitude exceeds it.
     lift_scales_with_speed : bool
         Scale the lift (``f_L``, hence the lift and stall terms) with ``u²``.
     sensor, actuation, reward, integrator : dataclasses
@@ -289,9 +318,8 @@ class EnvConfig:
                               f"lift (lift.model: wake), got {system.lift.model!r}")
         if not system.absorbers:
             raise ConfigError(f"{key}.parameters: the environments need at least one absorber")
-        steps = data.get("episode_steps", 200)
-        if not isinstance(steps, int) or isinstance(steps, bool) or steps < 1:
-            raise ConfigError(f"{key}.episode_steps: must be an integer >= 1, got {steps!r}")
+        steps = check_int(data.get("episode_steps", 200), f"{key}.episode_steps",
+                          *LIMITS["episode_steps"])
         scale = data.get("amplitude_scale", "auto")
         if scale != "auto":
             scale = check_number(scale, f"{key}.amplitude_scale", 0.0, low_open=True)
@@ -300,15 +328,13 @@ class EnvConfig:
             parameters=parameters,
             overrides=overrides,
             detuning=check_number(data.get("detuning", 0.0), f"{key}.detuning"),
-            decision_interval=check_number(data.get("decision_interval", 50.0),
-                                      f"{key}.decision_interval", 0.0, low_open=True),
-            warmup_time=check_number(data.get("warmup_time", 5000.0), f"{key}.warmup_time", 0.0),
+            decision_interval=_bounded(data, "decision_interval", key, 50.0),
+            warmup_time=_bounded(data, "warmup_time", key, 5000.0),
             episode_steps=steps,
             observation=check_choice(data.get("observation", "sensor"), f"{key}.observation",
                                 ("sensor", "full")),
             amplitude_scale=scale,
-            amplitude_limit=check_number(data.get("amplitude_limit", 10.0),
-                                    f"{key}.amplitude_limit", 1.0, low_open=True),
+            amplitude_limit=_bounded(data, "amplitude_limit", key, 10.0, low_open=True),
             lift_scales_with_speed=check_flag(data.get("lift_scales_with_speed", False),
                                          f"{key}.lift_scales_with_speed"),
             sensor=Sensor.from_dict(check_mapping(data.get("sensor", {}), f"{key}.sensor"),
