@@ -34,39 +34,87 @@ _DEFAULTS: dict[str, Any] = {
 }
 
 
+_LIMITS: dict[str, tuple[int | float, int | float]] = {
+    "seed": (0, 2**31 - 1),
+    "best_fixed.episodes": (1, 1000), "best_fixed.seed": (0, 2**31 - 1),
+    "best_fixed.grid": (1, 101), "best_fixed.budget": (1, 10_000),
+    "best_fixed.check_points": (1, 101),
+    "evaluation.episodes": (2, 10_000), "evaluation.seed": (0, 2**31 - 1),
+    "oracle.horizon": (1.0, 1.0e5), "oracle.frequency_points": (1, 101),
+    "oracle.damping_points": (1, 101),
+}
+"""Bounds of every number of the main config (counts cost time linearly, the grids
+quadratically; seeds are NumPy's). ``evaluation.episodes`` starts at 2 for the intervals."""
+
+
 def load_main_config(path: str | Path | None = None, **changes: Any) -> dict[str, Any]:
-    """The validated main-job configuration (defaults, then the file, then ``changes``)."""
+    """The validated main-job configuration (defaults, then the file, then ``changes``).
+
+    Everything is checked here, before any compute: every key and number (bounds in
+    :data:`_LIMITS`), the scenario (an environment config) and every agent spec, loaded with
+    its overrides exactly as :func:`run_main` will train it.
+    """
+    from vivgym.agents.train import load_train_spec
+    from vivgym.envs.config import load_env_config
+    from vivgym.validation import check_int, check_number
+
     data: dict[str, Any] = json.loads(json.dumps(_DEFAULTS))
     source = resolve_config_path(path or MAIN_CONFIG)
     given = load_yaml(source)
     given = {} if given is None else given
     if not isinstance(given, dict):
         raise ConfigError(f"{source}: expected a mapping of keys, got {type(given).__name__}")
-    for key, value in {**given, **changes}.items():
-        if key not in _DEFAULTS:
-            raise ConfigError(f"{source}: {key}: unknown key (allowed: "
-                              f"{', '.join(sorted(_DEFAULTS))})")
-        if isinstance(_DEFAULTS[key], dict):
-            if not isinstance(value, dict):
-                raise ConfigError(f"{source}: {key}: expected a mapping")
-            for sub in value:
-                if sub not in _DEFAULTS[key]:
-                    raise ConfigError(f"{source}: {key}.{sub}: unknown key (allowed: "
-                                      f"{', '.join(sorted(_DEFAULTS[key]))})")
-            data[key].update(value)
-        else:
-            data[key] = value
-    for key in ("episodes", "grid", "budget", "check_points"):
-        if int(data["best_fixed"][key]) < 1:
-            raise ConfigError(f"{source}: best_fixed.{key}: must be >= 1")
-    if int(data["evaluation"]["episodes"]) < 2:
-        raise ConfigError(f"{source}: evaluation.episodes: must be >= 2 (for intervals)")
-    for i, agent in enumerate(data["agents"]):
-        if not isinstance(agent, dict) or set(agent) - {"config", "n_timesteps"}:
-            raise ConfigError(f"{source}: agents[{i}]: expected {{config: NAME, "
-                              f"n_timesteps: N (optional)}}")
+    try:
+        for key, value in {**given, **changes}.items():
+            if key not in _DEFAULTS:
+                raise ConfigError(f"{key}: unknown key (allowed: {', '.join(sorted(_DEFAULTS))})")
+            if isinstance(_DEFAULTS[key], dict):
+                if not isinstance(value, dict):
+                    raise ConfigError(f"{key}: expected a mapping")
+                for sub in value:
+                    if sub not in _DEFAULTS[key]:
+                        raise ConfigError(f"{key}.{sub}: unknown key (allowed: "
+                                          f"{', '.join(sorted(_DEFAULTS[key]))})")
+                data[key].update(value)
+            else:
+                data[key] = value
+        for name, (low, high) in _LIMITS.items():
+            group, _, leaf = name.rpartition(".")
+            holder = data[group] if group else data
+            if isinstance(low, int):
+                holder[leaf] = check_int(holder[leaf], name, low, int(high))
+            else:
+                holder[leaf] = check_number(holder[leaf], name, low, high)
+        for key in ("scenario", "output"):
+            if not isinstance(data[key], str) or not data[key]:
+                raise ConfigError(f"{key}: expected a non-empty string, got {data[key]!r}")
+        try:
+            load_env_config(data["scenario"])
+        except ConfigError as exc:
+            raise ConfigError(f"scenario: {exc}") from None
+        if not isinstance(data["agents"], list):
+            raise ConfigError("agents: expected a list of {config: NAME, n_timesteps: N}")
+        for i, agent in enumerate(data["agents"]):
+            if not isinstance(agent, dict) or "config" not in agent \
+                    or set(agent) - {"config", "n_timesteps"}:
+                raise ConfigError(f"agents[{i}]: expected {{config: NAME, n_timesteps: N "
+                                  f"(optional)}}")
+            try:
+                load_train_spec(agent["config"], SLOW_ID, **_agent_overrides(data, agent))
+            except ConfigError as exc:
+                raise ConfigError(f"agents[{i}]: {exc}") from None
+    except ConfigError as exc:
+        raise ConfigError(f"{source}: {exc}") from None
     data["source"] = str(source)
     return data
+
+
+def _agent_overrides(cfg: dict[str, Any], agent: dict[str, Any]) -> dict[str, Any]:
+    """The overrides :func:`run_main` applies to an agent spec."""
+    overrides: dict[str, Any] = {"env_kwargs": {"config": cfg["scenario"]}}
+    if "n_timesteps" in agent:
+        overrides["n_timesteps"] = agent["n_timesteps"]
+    return overrides
 
 
 def _say(message: str) -> None:
@@ -127,10 +175,7 @@ def run_main(config: str | Path | None = None, *, progress: bool = True,
 
     agents = []
     for agent in cfg["agents"]:
-        overrides = {"env_kwargs": env_kwargs}
-        if "n_timesteps" in agent:
-            overrides["n_timesteps"] = int(agent["n_timesteps"])
-        spec = load_train_spec(agent["config"], SLOW_ID, **overrides)
+        spec = load_train_spec(agent["config"], SLOW_ID, **_agent_overrides(cfg, agent))
         run_dir = out / spec.algo
         _say(f"training {spec.algo.upper()} on {SLOW_ID}: {spec.n_timesteps} steps, "
              f"{spec.n_envs} envs")

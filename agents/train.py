@@ -125,8 +125,14 @@ def _schedules(block: dict[str, Any], key: str) -> dict[str, Any]:
     return out
 
 
+_MAX_COUNT = {"n_envs": 256, "eval_episodes": 1000}
+"""Upper bounds of the spec's counts; steps and frequencies (n_timesteps, eval_freq,
+checkpoint_freq) are at most 1e9."""
+
+
 def _positive_int(value: object, key: str, *, zero: bool = False) -> int:
-    return check_int(value, key, 0 if zero else 1)
+    return check_int(value, key, 0 if zero else 1,
+                     _MAX_COUNT.get(key.rpartition(".")[2], 10**9))
 
 
 def load_train_spec(config: str | Path, env_id: str | None = None,

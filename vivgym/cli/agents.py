@@ -9,6 +9,33 @@ import argparse
 import json
 from pathlib import Path
 
+from vivgym.cli.args import MAX_SEED, int_in
+from vivgym.errors import ConfigError
+
+MAX_TIMESTEPS = 10**9
+"""Most environment steps of one training run (days of compute already)."""
+
+MAX_EPISODES = 10_000
+"""Most evaluation episodes per policy and backend."""
+
+
+def _best_fixed_setting(path: str) -> list[float]:
+    """The ``setting`` of a ``best_fixed.json`` (named errors for a missing or bad file)."""
+    try:
+        data = json.loads(Path(path).read_text())
+    except OSError as exc:
+        raise ConfigError(f"--best-fixed: {path}: cannot read the file "
+                          f"({exc.strerror or exc})") from None
+    except ValueError as exc:
+        raise ConfigError(f"--best-fixed: {path}: not valid JSON ({exc})") from None
+    setting = data.get("setting") if isinstance(data, dict) else None
+    if not isinstance(setting, list) or not setting or not all(
+            isinstance(v, int | float) and not isinstance(v, bool) and -1.0 <= v <= 1.0
+            for v in setting):
+        raise ConfigError(f"--best-fixed: {path}: expected {{\"setting\": [numbers in "
+                          "[-1, 1]]}")
+    return setting
+
 __all__ = ["add_parsers"]
 
 
@@ -19,6 +46,8 @@ def _train(args: argparse.Namespace) -> int:
     if args.timesteps is not None:
         overrides["n_timesteps"] = args.timesteps
     spec = load_train_spec(args.config, args.env, **overrides)
+    if args.resume is not None and not Path(args.resume).is_file():
+        raise ConfigError(f"--resume: {args.resume}: no such checkpoint file")
     run_dir = Path(args.run_dir or f"results/{spec.algo}-{spec.env_id.split('/')[-1]}"
                                   f"-seed{args.seed}")
     print(f"training {spec.algo.upper()} on {spec.env_id} for {spec.n_timesteps} steps "
@@ -42,19 +71,35 @@ def _evaluate(args: argparse.Namespace) -> int:
     )
     from vivgym.agents.evaluate import evaluate_policy
     from vivgym.agents.report import write_report
-    from vivgym.agents.train import load_agent
+    from vivgym.agents.train import check_agent_dir, load_agent
+    from vivgym.envs.config import load_env_config
 
+    load_env_config(args.scenario)  # every argument checked before any work
+    names = [n.strip() for n in args.baselines.split(",") if n.strip()]
+    allowed = ("nominal", "best-fixed", "oracle", "random")
+    for name in names:
+        if name not in allowed:
+            raise ConfigError(f"--baselines: unknown baseline {name!r} (allowed: "
+                              f"{', '.join(allowed)})")
+    if not names and not args.agent:
+        raise ConfigError("nothing to evaluate: give --baselines and/or --agent")
+    given_setting = _best_fixed_setting(args.best_fixed) if args.best_fixed else None
+    for run in args.agent:
+        check_agent_dir(run)
     env_kwargs = {"config": args.scenario}
     slow_id, rom_id = vivgym.ENV_IDS[1], vivgym.ENV_IDS[0]
     probe = gym.make(slow_id, **env_kwargs).unwrapped
     policies = []
-    names = [n.strip() for n in args.baselines.split(",") if n.strip()]
     for name in names:
         if name == "nominal":
             policies.append(FixedPolicy(probe.engine.nominal_settings, name="fixed nominal"))
         elif name == "best-fixed":
-            if args.best_fixed:
-                setting = np.array(json.loads(Path(args.best_fixed).read_text())["setting"])
+            if given_setting is not None:
+                setting = np.array(given_setting)
+                if setting.shape != probe.action_space.shape:
+                    raise ConfigError(f"--best-fixed: {args.best_fixed}: {setting.size} "
+                                      f"settings, the scenario has "
+                                      f"{probe.action_space.shape[0]}")
             else:
                 print("optimising the best fixed setting on the slow flow...", flush=True)
                 setting = best_fixed_setting(slow_id, seeds=np.arange(5000, 5016),
@@ -99,8 +144,9 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
                        description="Train a stable-baselines3 agent from configs/agents/*.yaml.")
     p.add_argument("config", help="agent config: ppo, sac or a YAML path")
     p.add_argument("--env", default=None, help="environment ID (a block of the config)")
-    p.add_argument("--timesteps", type=int, default=None, help="override n_timesteps")
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--timesteps", type=int_in(1, MAX_TIMESTEPS), default=None,
+                   help="override n_timesteps (1 to 1e9)")
+    p.add_argument("--seed", type=int_in(0, MAX_SEED), default=0, help="seed, 0 to 2**31-1")
     p.add_argument("--run-dir", default=None, help="output folder (default results/...)")
     p.add_argument("--resume", default=None, help="checkpoint .zip to continue from")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
@@ -116,8 +162,10 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--best-fixed", default=None, help="best_fixed.json of a main-job run "
                    "(else optimised now)")
     p.add_argument("--backend", choices=["slowflow", "rom", "both"], default="both")
-    p.add_argument("--episodes", type=int, default=10)
-    p.add_argument("--seed", type=int, default=1000, help="first episode seed")
+    p.add_argument("--episodes", type=int_in(1, MAX_EPISODES), default=10,
+                   help="episodes per policy and backend, 1 to 10000")
+    p.add_argument("--seed", type=int_in(0, MAX_SEED), default=1000,
+                   help="first episode seed, 0 to 2**31-1")
     p.add_argument("--out", default="results/evaluation", help="report folder")
     p.set_defaults(run=_evaluate)
 

@@ -4,21 +4,22 @@ run."""
 from __future__ import annotations
 
 import argparse
-import json
 
-from vivgym.bench import bench_env, bench_rom, bench_slowflow
+from vivgym.cli.args import int_in, print_json
 
 __all__ = ["add_parser"]
 
 
 def _run(args: argparse.Namespace) -> int:
+    from vivgym.bench import bench_rom
+
     if args.target == "slowflow":
         return _run_slowflow(args)
     if args.target == "env":
         return _run_env(args)
     result = bench_rom(repeats=args.repeats)
     if args.json:
-        print(json.dumps(result, indent=2))
+        print_json(result, indent=2)
         return 0
     print(f"ROM integration throughput ({result['config']}, γ = k, simulated shedding "
           f"periods per wall-clock second, best of {args.repeats}):")
@@ -34,9 +35,11 @@ def _run(args: argparse.Namespace) -> int:
 
 
 def _run_slowflow(args: argparse.Namespace) -> int:
+    from vivgym.bench import bench_slowflow
+
     result = bench_slowflow(repeats=args.repeats)
     if args.json:
-        print(json.dumps(result, indent=2))
+        print_json(result, indent=2)
         return 0
     print(f"Slow flow against the fast ROM integrator, τ = {result['span']:g} "
           f"(best of {args.repeats}):")
@@ -52,10 +55,12 @@ def _run_slowflow(args: argparse.Namespace) -> int:
 
 
 def _run_env(args: argparse.Namespace) -> int:
+    from vivgym.bench import bench_env
+
     print("timing CartPole-v1 and the environments (about 40 s)...", flush=True)
     r = bench_env()
     if args.json:
-        print(json.dumps(r, indent=2))
+        print_json(r, indent=2)
         return 0
     cart = r["cartpole_steps_per_s"]
     print("Environment throughput (random actions; best of three windows; one run):")
@@ -77,6 +82,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     """Register the ``bench`` subcommand."""
     parser = sub.add_parser("bench", help="benchmarks", description=__doc__)
     parser.add_argument("target", choices=["rom", "slowflow", "env"], help="what to benchmark")
-    parser.add_argument("--repeats", type=int, default=3, help="timed repeats (best kept)")
+    parser.add_argument("--repeats", type=int_in(1, 100), default=3,
+                        help="timed repeats, 1 to 100 (best kept)")
     parser.add_argument("--json", action="store_true", help="print JSON")
     parser.set_defaults(run=_run)

@@ -3,9 +3,10 @@
 from __future__ import annotations
 
 import argparse
-import json
 from pathlib import Path
 
+from vivgym.cli.args import float_in, print_json
+from vivgym.cli.simulate import MAX_DURATION, MAX_SIGMA
 from vivgym.comparison import compare
 from vivgym.config import load_parameter_set
 from vivgym.plotting import plot_comparison
@@ -20,7 +21,7 @@ def _run(args: argparse.Namespace) -> int:
     if args.plot:
         plot_comparison(result, Path(args.plot), title=parameter_set.name)
     if args.json:
-        print(json.dumps(summary | {"config": str(args.config)}, indent=2))
+        print_json(summary | {"config": str(args.config)}, indent=2)
         return 0
     rom, slow, diff = summary["rom"], summary["slow_flow"], summary["relative_difference"]
     print(f"{args.config}: σ = {args.sigma:g}, τ = {summary['duration']:.6g} "
@@ -39,8 +40,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     """Register the ``compare`` subcommand."""
     parser = sub.add_parser("compare", help="slow flow against the ROM", description=__doc__)
     parser.add_argument("config", help="parameter YAML file")
-    parser.add_argument("--sigma", type=float, required=True, help="detuning σ")
-    parser.add_argument("--duration", type=float, default=None,
+    parser.add_argument("--sigma", type=float_in(-MAX_SIGMA, MAX_SIGMA), required=True,
+                        help="detuning σ (|σ| <= 1e5)")
+    parser.add_argument("--duration", type=float_in(0.0, MAX_DURATION, low_open=True),
+                        default=None,
                         help="simulated time τ (default: until the ROM is steady)")
     parser.add_argument("--json", action="store_true", help="print JSON")
     parser.add_argument("--plot", metavar="FILE", help="save the envelopes (PNG)")

@@ -3,11 +3,12 @@
 from __future__ import annotations
 
 import argparse
-import json
 from pathlib import Path
 
 import numpy as np
 
+from vivgym.cli.args import float_in, print_json
+from vivgym.cli.simulate import MAX_SIGMA
 from vivgym.config import load_parameter_set
 from vivgym.curves import curve_for, curve_points
 from vivgym.plotting import plot_curves
@@ -30,8 +31,8 @@ def _run(args: argparse.Namespace) -> int:
         plot_curves([("", curve, eps2, basis.y_midspan)], Path(args.plot),
                     title=parameter_set.name or Path(args.config).stem)
     if args.json:
-        print(json.dumps({"config": str(args.config), "omega_y": basis.omega,
-                          "epsilon": system.scaling.epsilon, "points": points}, indent=1))
+        print_json({"config": str(args.config), "omega_y": basis.omega,
+                    "epsilon": system.scaling.epsilon, "points": points}, indent=1)
         return 0
     nontrivial = curve.branch > 0
     print(f"{args.config}: ω_y = {basis.omega:.10g}, σ ∈ [{lo:g}, {hi:g}], "
@@ -55,9 +56,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     parser = sub.add_parser("frc", help="frequency-response curve of the slow flow",
                             description=__doc__)
     parser.add_argument("config", help="parameter YAML file")
-    parser.add_argument("--sigma-min", type=float, default=None,
+    parser.add_argument("--sigma-min", type=float_in(-MAX_SIGMA, MAX_SIGMA), default=None,
                         help="lowest detuning σ (default: the config's sigma_range, or -300)")
-    parser.add_argument("--sigma-max", type=float, default=None,
+    parser.add_argument("--sigma-max", type=float_in(-MAX_SIGMA, MAX_SIGMA), default=None,
                         help="highest detuning σ (default: the config's sigma_range, or 300)")
     parser.add_argument("--json", action="store_true", help="print JSON")
     parser.add_argument("--plot", metavar="FILE", help="save the curve (PNG)")

@@ -15,8 +15,9 @@ __all__ = ["build_parser", "main"]
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser with one subcommand per module of :mod:`vivgym.cli`."""
     from vivgym.cli import agents, bench, compare, figure, frc, modes, simulate
+    from vivgym.cli.args import OneLineParser
 
-    parser = argparse.ArgumentParser(
+    parser = OneLineParser(
         prog="vivgym",
         description="Conductor-absorber-wake model: linear modes, ROM simulation, "
                     "frequency-response curves, benchmarks; RL agents and baselines.")
@@ -39,6 +40,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 2
     except ValueError as exc:
         print(f"vivgym {args.command}: error: {exc}", file=sys.stderr)
+        return 2
+    except OSError as exc:  # a file named on the command line that cannot be read/written
+        where = f"{exc.filename}: " if exc.filename else ""
+        print(f"vivgym {args.command}: error: {where}{exc.strerror or exc}", file=sys.stderr)
         return 2
 
 

@@ -3,14 +3,18 @@
 from __future__ import annotations
 
 import argparse
-import json
 
+from vivgym.cli.args import int_in, print_json
 from vivgym.config import load_parameter_set
 from vivgym.params import System
 from vivgym.physics.basis import basis_at_frequency
 from vivgym.physics.modes import natural_frequencies
 
-__all__ = ["add_parser", "mode_table"]
+__all__ = ["MAX_COUNT", "add_parser", "mode_table"]
+
+MAX_COUNT = 200
+"""Most modes listed: each needs a bisection and its own mode integrals (200 take about a
+second)."""
 
 
 def mode_table(system: System, count: int) -> dict[str, object]:
@@ -23,12 +27,10 @@ def mode_table(system: System, count: int) -> dict[str, object]:
 
 
 def _run(args: argparse.Namespace) -> int:
-    if args.count < 1:
-        raise ValueError(f"--count: must be >= 1, got {args.count}")
     system = load_parameter_set(args.config).system
     table = mode_table(system, args.count)
     if args.json:
-        print(json.dumps(table, indent=2))
+        print_json(table, indent=2)
         return 0
     print(f"{args.config}: s = {system.cable.s:g}, {system.n_absorbers} absorber(s); "
           f"mode integrals with ∫Y² = 1")
@@ -47,6 +49,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     parser = sub.add_parser("modes", help="natural frequencies and mode integrals",
                             description=__doc__)
     parser.add_argument("config", help="parameter YAML file (e.g. configs/paper/fig8.yaml)")
-    parser.add_argument("--count", type=int, default=5, help="number of modes (default 5)")
+    parser.add_argument("--count", type=int_in(1, MAX_COUNT), default=5,
+                        help=f"number of modes, 1 to {MAX_COUNT} (default 5)")
     parser.add_argument("--json", action="store_true", help="print JSON")
     parser.set_defaults(run=_run)

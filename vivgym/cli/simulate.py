@@ -3,20 +3,28 @@
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 import time
 from pathlib import Path
 
 import numpy as np
 
+from vivgym.cli.args import float_in, print_json
 from vivgym.config import load_parameter_set
 from vivgym.physics.basis import modal_basis
 from vivgym.physics.response import harmonic_envelope
 from vivgym.plotting import pyplot, save_figure
 from vivgym.simulation import SimulationResult, simulate_steady
 
-__all__ = ["add_parser", "plot_time_history"]
+__all__ = ["MAX_DURATION", "MAX_SIGMA", "add_parser", "plot_time_history"]
+
+MAX_DURATION = 1.0e6
+"""Longest ``--duration`` (τ): about 2·10⁶ shedding periods of the paper's first mode, some
+4·10⁷ Lawson steps, tens of seconds."""
+
+MAX_SIGMA = 1.0e5
+"""Largest ``|--sigma|``: with ``ε = 0.01`` it moves ``ω_s`` by 10, already far outside any
+lock-in band."""
 
 
 def plot_time_history(result: SimulationResult, y_midspan: float, path: Path,
@@ -73,7 +81,7 @@ def _run(args: argparse.Namespace) -> int:
                                   "epsilon": system.scaling.epsilon,
                                   "wall_time_s": round(elapsed, 3)}
     if args.json:
-        print(json.dumps(summary, indent=2))
+        print_json(summary, indent=2)
     else:
         print(f"{args.config}: mode {system.mode}, ω_y = {result.omega_y:.10g}, "
               f"σ = {result.sigma:g} → ω_s = {result.omega_s:.10g}")
@@ -94,12 +102,13 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     parser = sub.add_parser("simulate", help="run the ROM to its steady response",
                             description=__doc__)
     parser.add_argument("config", help="parameter YAML file")
-    parser.add_argument("--sigma", type=float, required=True,
-                        help="detuning σ: shedding frequency ω_s = ω_y + ε² σ")
-    parser.add_argument("--duration", type=float, default=None,
-                        help="simulated time τ (default: until steady, up to 400 windows)")
-    parser.add_argument("--tolerance", type=float, default=1e-4,
-                        help="relative change between windows that counts as steady")
+    parser.add_argument("--sigma", type=float_in(-MAX_SIGMA, MAX_SIGMA), required=True,
+                        help="detuning σ: shedding frequency ω_s = ω_y + ε² σ (|σ| <= 1e5)")
+    parser.add_argument("--duration", type=float_in(0.0, MAX_DURATION, low_open=True),
+                        default=None, help="simulated time τ, at most 1e6 (default: until "
+                        "steady, up to 400 windows)")
+    parser.add_argument("--tolerance", type=float_in(0.0, 1.0, low_open=True), default=1e-4,
+                        help="relative change between windows that counts as steady, (0, 1]")
     parser.add_argument("--json", action="store_true", help="print JSON")
     parser.add_argument("--plot", metavar="FILE", help="save the time history (PNG)")
     parser.set_defaults(run=_run)
