@@ -31,7 +31,10 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``vivgym`` console script; returns the exit status."""
     parser = build_parser()
-    args = parser.parse_args(argv)
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as exc:  # a usage error (one line on stderr, see OneLineParser) or --help
+        return exc.code if isinstance(exc.code, int) else 2
     args.argv = ["vivgym", *(sys.argv[1:] if argv is None else list(argv))]
     try:
         return int(args.run(args) or 0)
