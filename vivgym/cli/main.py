@@ -15,8 +15,9 @@ __all__ = ["build_parser", "main"]
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser with one subcommand per module of :mod:`vivgym.cli`."""
     from vivgym.cli import agents, bench, compare, figure, frc, modes, simulate
+    from vivgym.cli.args import OneLineParser
 
-    parser = argparse.ArgumentParser(
+    parser = OneLineParser(
         prog="vivgym",
         description="Conductor-absorber-wake model: linear modes, ROM simulation, "
                     "frequency-response curves, benchmarks; RL agents and baselines.")
@@ -30,7 +31,10 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``vivgym`` console script; returns the exit status."""
     parser = build_parser()
-    args = parser.parse_args(argv)
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as exc:  # a usage error (one line on stderr, see OneLineParser) or --help
+        return exc.code if isinstance(exc.code, int) else 2
     args.argv = ["vivgym", *(sys.argv[1:] if argv is None else list(argv))]
     try:
         return int(args.run(args) or 0)
@@ -39,6 +43,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 2
     except ValueError as exc:
         print(f"vivgym {args.command}: error: {exc}", file=sys.stderr)
+        return 2
+    except OSError as exc:  # a file named on the command line that cannot be read/written
+        where = f"{exc.filename}: " if exc.filename else ""
+        print(f"vivgym {args.command}: error: {where}{exc.strerror or exc}", file=sys.stderr)
         return 2
 
 
