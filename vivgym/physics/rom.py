@@ -31,7 +31,24 @@ from vivgym.params import System
 from vivgym.physics.basis import ModalBasis
 
 __all__ = [
+    "ABSORBER_STRIDE",
+    "A_C",
+    "A_GAMMA",
+    "A_INV_ALPHA2",
+    "A_K",
+    "A_Y",
     "HEAD",
+    "P_CL0_SQ",
+    "P_DAMPING",
+    "P_F",
+    "P_G",
+    "P_INV_MASS",
+    "P_KAPPA",
+    "P_LIFT",
+    "P_OMEGA_S",
+    "P_STIFFNESS",
+    "P_WAKE",
+    "P_WAKE_RATIO",
     "RomParameters",
     "cubic_terms",
     "energy",
@@ -48,6 +65,14 @@ HEAD = 11
 # Layout: 0 1/M, 1 d, 2 K, 3 κ, 4 f_L b1, 5 ω̄_s, 6 G, 7 C_L0², 8 4 b12/b1, 9 F̄, 10 wake on (1/0);
 # absorber p at HEAD + 5p: Y_p, 1/α2p, k_p, γ_p, c_p. (No division and no literal constant in
 # the kernels, so that they compile to pure float32 arithmetic for float32 arrays.)
+(P_INV_MASS, P_DAMPING, P_STIFFNESS, P_KAPPA, P_LIFT, P_OMEGA_S, P_G, P_CL0_SQ, P_WAKE_RATIO,
+ P_F, P_WAKE) = range(HEAD)
+"""Names of the head entries of the parameter vector (``1/M``, ``d``, ``K``, ``κ``, ``f_L b1``,
+``ω̄_s``, ``G``, ``C_L0²``, ``4 b12/b1``, ``F̄``, wake on)."""
+ABSORBER_STRIDE = 5
+"""Entries per absorber block; absorber ``p``'s block starts at ``HEAD + ABSORBER_STRIDE p``."""
+A_Y, A_INV_ALPHA2, A_K, A_GAMMA, A_C = range(ABSORBER_STRIDE)
+"""Offsets in an absorber block: ``Y_p``, ``1/α2p``, ``k_p``, ``γ_p``, ``c_p``."""
 
 
 @numba.njit(cache=True)

@@ -35,6 +35,16 @@ from numpy.typing import ArrayLike, NDArray
 from vivgym.physics.rom import HEAD, RomParameters, flow_damping
 
 __all__ = [
+    "K_BACKBONE",
+    "K_CL0_SQ",
+    "K_COUPLING",
+    "K_DECAY",
+    "K_DETUNING",
+    "K_FEEDBACK",
+    "K_FOUR_R",
+    "K_Q0_HALF",
+    "K_WAKE",
+    "K_WAKE_GAIN",
     "SLOW_HEAD",
     "SlowFlowCoefficients",
     "absorber_amplitude",
@@ -202,6 +212,9 @@ def slow_flow_coefficients(params: RomParameters, omega_y: float,
 SLOW_HEAD = 10
 """Length of the slow-flow coefficient vector: 0 Δ, 1 D = d/2m, 2 3κ_eff/(2ω_y m), 3 c,
 4 ω̄_s G/2, 5 C_L0², 6 4r, 7 ω_y F̄/2, 8 wake on (1/0), 9 q0/2."""
+(K_DETUNING, K_DECAY, K_BACKBONE, K_COUPLING, K_WAKE_GAIN, K_CL0_SQ, K_FOUR_R, K_FEEDBACK,
+ K_WAKE, K_Q0_HALF) = range(SLOW_HEAD)
+"""Names of the slow-flow coefficient vector's entries (in the order above)."""
 
 
 @numba.njit(cache=True)
