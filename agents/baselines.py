@@ -3,7 +3,8 @@
 Every policy answers ``predict(obs, state=None, episode_start=None, deterministic=True)`` with
 ``(action, state)``, so one evaluator serves baselines and trained agents. Baselines that use
 the model (``bind``) read the environment's plant (:class:`vivgym.envs.engine.Engine`) — the
-privileged information a model-based reference is allowed.
+privileged information a model-based reference is allowed — and plan through the engine's own
+phases (:meth:`~vivgym.envs.engine.Engine.planning_batch`).
 
 - :class:`FixedPolicy` — a constant target setting: *fixed nominal* (the absorbers as designed)
   or *best fixed* (:func:`best_fixed_setting`);
@@ -17,7 +18,6 @@ privileged information a model-based reference is allowed.
 from __future__ import annotations
 
 import itertools
-import math
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -25,7 +25,6 @@ import numpy as np
 import scipy.optimize
 from numpy.typing import NDArray
 
-from vivgym.envs import kernels
 from vivgym.envs.engine import Engine
 
 __all__ = [
@@ -130,10 +129,6 @@ class OracleAdaptive(_Policy):
         self.engine = engine
         self.targets = shared_grid(self.frequency_points, self.damping_points,
                                    engine.mapping.action_size)
-        n = len(self.targets)
-        self._params = np.tile(engine.base, (n, 1))
-        self._k = np.empty((n, engine.n_absorbers))
-        self._c = np.empty_like(self._k)
 
     def predict(self, observation: NDArray, state: Any = None, episode_start: Any = None,
                 deterministic: bool = True) -> tuple[NDArray, Any]:
@@ -142,46 +137,30 @@ class OracleAdaptive(_Policy):
         e = self.engine
         targets = self.targets
         n = len(targets)
-        rows = np.arange(n)
-        u = e.measured_frequency()[0] / e.omega_ref
-        wind = np.full((1, n), u)  # (decision, copy)
-        steps = np.zeros(n, dtype=np.int64)
-        omega_s = np.empty(n)
-        a, q, gamma = e.slow_state()
-        u0 = 0.5 * a[0] * complex(math.cos(-gamma[0]), math.sin(-gamma[0]))
-        z = np.tile([u0.real, u0.imag, 0.5 * q[0]], (n, 1))
-        h = np.full(n, 1.0)
-        omega_y = np.full(n, e.omega_y[0] if math.isfinite(e.omega_y[0]) else e.omega_nominal)
-        status = np.zeros(n, dtype=np.int64)
-        settings = np.tile(e.settings[0], (n, 1))
-        change = np.empty_like(settings)
+        plan = e.planning_batch(n)  # the current state, at the measured shedding frequency
+        current = e.settings_of(0)
         r = e.config.actuation.rate_limit
-        moves = int(np.ceil(np.max(np.abs(targets - settings)) / r - 1e-12))
+        moves = int(np.ceil(np.max(np.abs(targets - current)) / r - 1e-12))
         T = e.config.decision_interval
-        cost = np.zeros(n)  # ∫ amplitude dτ along the path and the settling window
+        cost = np.zeros(n)  # ∫ |Ã| dτ along the path and the settling window
         for _ in range(moves):  # the actuator's path, one decision at a time
-            kernels.move_settings(settings, targets, change, e.setup)
-            kernels.configure(self._params, e.base, settings, e.mapping.k_nominal,
-                              e.mapping.c_unit, self._k, self._c, wind, steps, omega_s, rows,
-                              e.setup)
-            kernels.slow_settle(z, h, self._params, omega_y, rows, T, status, e.setup)
-            cost += T * np.hypot(z[:, 0], z[:, 1])
-        kernels.configure(self._params, e.base, targets, e.mapping.k_nominal, e.mapping.c_unit,
-                          self._k, self._c, wind, steps, omega_s, rows, e.setup)
+            plan.move(targets)
+            cost += T * plan.envelope()
+        plan.hold(targets)
         chunk = self.horizon / self.samples
         for _ in range(self.samples):
-            kernels.slow_settle(z, h, self._params, omega_y, rows, chunk, status, e.setup)
-            cost += chunk * np.hypot(z[:, 0], z[:, 1])
+            plan.settle(chunk)
+            cost += chunk * plan.envelope()
         scale = 2.0 * e.sensor_gain / e.amplitude_scale
-        settled = scale * np.hypot(z[:, 0], z[:, 1])
+        settled = plan.relative_amplitude()
         mean = scale * cost / (moves * T + self.horizon)
-        mean[status != kernels.OK] = np.inf
+        mean[~plan.ok()] = np.inf
         # Equivalent candidates (within `tolerance` of the best, or all below `floor`): keep
         # the one nearest to the current settings, so that measurement noise does not make
         # the actuator chase differences nobody could measure.
         score = np.maximum(mean, self.floor)
         equivalent = score <= (1.0 + self.tolerance) * score.min()
-        distance = np.sum((targets - e.settings[0]) ** 2, axis=1)
+        distance = np.sum((targets - current) ** 2, axis=1)
         best = int(np.flatnonzero(equivalent)[np.argmin(distance[equivalent])])
         self.last_choice = {"target": targets[best], "settled": settled[best],
                             "mean": mean[best]}

@@ -110,11 +110,11 @@ def evaluate_policy(policy: Any, env_id: str, seeds: list[int], *,
                                            deterministic=True)
             start = False
             obs, _, terminated, truncated, info = env.step(np.asarray(action, dtype=np.float32))
-            effort += float(np.sum(engine.change[0] ** 2))
+            effort += engine.effort_of(0)
             amplitude.append(info["amplitude"] / scale)
             wind.append(info["wind_speed"])
             detuning.append(info["detuning"])
-            settings.append(engine.settings[0].copy())
+            settings.append(engine.settings_of(0))
             if terminated or truncated:
                 break
         result.episodes.append(EpisodeRecord(int(seed), np.array(amplitude), np.array(wind),

@@ -17,7 +17,26 @@ import vivgym
 from vivgym.envs import conductor, kernels
 from vivgym.envs.config import load_env_config
 from vivgym.errors import ConfigError
-from vivgym.physics.rom import RomParameters
+from vivgym.physics.rom import (
+    A_C,
+    A_GAMMA,
+    A_INV_ALPHA2,
+    A_K,
+    A_Y,
+    ABSORBER_STRIDE,
+    HEAD,
+    P_CL0_SQ,
+    P_DAMPING,
+    P_F,
+    P_G,
+    P_INV_MASS,
+    P_KAPPA,
+    P_LIFT,
+    P_OMEGA_S,
+    P_STIFFNESS,
+    P_WAKE_RATIO,
+    RomParameters,
+)
 from vivgym.physics.slow_integrator import integrate_slow_flow
 from vivgym.physics.slowflow import (
     branch_frequency,
@@ -140,6 +159,81 @@ def test_vector_env_matches_single_envs_with_autoreset(env_id: str) -> None:
     assert truncated.any() or ended.any() or True  # episodes of 5 ended twice above
 
 
+@pytest.mark.parametrize("env_id", vivgym.ENV_IDS)
+def test_vector_info_is_the_single_info_of_each_copy(env_id: str) -> None:
+    """One ``Engine.info`` for both: the same keys (the vector env adds Gymnasium's ``_key``
+    masks), each copy's entries those of the single env with the same seed, ``failure``
+    included."""
+    n = 2
+    vec = gym.make_vec(env_id, num_envs=n, vectorization_mode="vector_entry_point", **SHORT)
+    singles = [gym.make(env_id, **SHORT) for _ in range(n)]
+    _, vinfo = vec.reset(seed=4)
+    infos = [s.reset(seed=4 + i)[1] for i, s in enumerate(singles)]
+    rng = np.random.default_rng(1)
+    for step in range(3):
+        if step:
+            actions = rng.uniform(-1, 1, (n, 4)).astype(np.float32)
+            vinfo = vec.step(actions)[4]
+            infos = [s.step(actions[i])[4] for i, s in enumerate(singles)]
+        keys = {k for k in vinfo if not k.startswith("_")}
+        assert keys == set(infos[0]) and "failure" in keys
+        assert all(f"_{k}" in vinfo for k in keys)
+        for i, info in enumerate(infos):
+            for key, value in info.items():
+                if key == "failure":
+                    assert vinfo[key][i] == value == ""
+                elif key == "reward_terms":
+                    for term, v in value.items():
+                        assert vinfo[key][term][i] == pytest.approx(v, rel=1e-9, abs=1e-12)
+                else:  # round-off: serial and parallel kernels are compiled separately
+                    np.testing.assert_allclose(vinfo[key][i], value, rtol=1e-9,
+                                               err_msg=f"{key}, step {step}, copy {i}")
+
+
+def test_a_failed_copy_reports_its_failure_in_the_vector_info() -> None:
+    vec = gym.make_vec(SLOW, num_envs=2, vectorization_mode="vector_entry_point", **SHORT)
+    vec.reset(seed=0)
+    engine = vec.unwrapped.engine
+    engine.design.base[P_STIFFNESS] = np.nan
+    *_, terminated, _, info = vec.step(np.zeros((2, 4), dtype=np.float32))
+    assert terminated.all() and info["_failure"].all()
+    assert all(text for text in info["failure"])
+
+
+def test_decision_params_fill_every_setup_entry_once() -> None:
+    """The kernels' setup vector is packed in one place; the actuator part is the mapping's."""
+    from vivgym.envs import layout
+
+    engine = gym.make(SLOW).unwrapped.engine
+    names = [n for n in dir(layout) if n.startswith("S_")]
+    indices = sorted(getattr(layout, n) for n in names)
+    assert indices == list(range(layout.SETUP_SIZE))
+    vector = engine.decision.vector()
+    assert vector[layout.S_AREF] == engine.amplitude_scale
+    assert vector[layout.S_SENSOR_GAIN] == engine.sensor_gain
+    assert vector[layout.S_BRANCH] == engine.branch
+    actuator = engine.mapping.setup
+    part = [layout.S_RATE, layout.S_INCREMENT, layout.S_DELTA, layout.S_CMIN, layout.S_CMAX,
+            layout.S_SHARED]
+    np.testing.assert_array_equal(vector[part], actuator[part])
+    assert not np.any(np.delete(actuator, part))
+    with pytest.raises(AttributeError):
+        engine.decision.amplitude_scale = 1.0  # frozen
+
+
+def test_wake_frame_conversions_are_inverse() -> None:
+    from vivgym.envs.layout import amplitudes_polar, wake_amplitudes, wake_from_polar, wake_polar
+
+    z = np.random.default_rng(0).normal(size=(5, 3))
+    z[:, 2] = np.abs(z[:, 2])
+    a, q, gamma = wake_polar(z)
+    back = np.array([wake_from_polar(*row) for row in zip(a, q, gamma, strict=True)])
+    np.testing.assert_allclose(back, z, rtol=1e-13, atol=1e-15)
+    turned = amplitudes_polar(*wake_amplitudes(z, 0.7))  # a turn of the frame keeps (a, q, Γ)
+    for x, y in zip(turned, (a, q, gamma), strict=True):
+        np.testing.assert_allclose(x, y, rtol=1e-13, atol=1e-13)
+
+
 def test_vector_results_do_not_depend_on_how_copies_are_split_over_threads(
         monkeypatch: pytest.MonkeyPatch) -> None:
     """The parallel kernels sort and batch copies within a task; the task size must change
@@ -195,21 +289,23 @@ def test_bad_config_is_an_error_naming_the_key(changes: dict, key: str) -> None:
 def test_branch_frequency_agrees_with_the_eigensolver() -> None:
     """The Newton tracker of retuned modes vs numpy's eigh on the (n+1)-DOF structure."""
     env = gym.make(SLOW).unwrapped
-    base = env.engine.params[0].copy()
+    base = env.engine.plant.params[0].copy()
     engine = env.engine
     rng = np.random.default_rng(0)
     n = engine.n_absorbers
+    s = ABSORBER_STRIDE
     for _ in range(20):
         p = base.copy()
         factors = rng.uniform(0.8, 1.25, n) ** 2
-        p[kernels.HEAD + 2::5] = engine.mapping.k_nominal * factors
+        p[HEAD + A_K::s] = engine.mapping.k_nominal * factors
         tracked = branch_frequency(p, engine.branch, engine.omega_nominal)
         params = RomParameters(
-            modal_mass=1.0 / p[0], damping=p[1], stall_gain=0.0, stiffness=p[2], kappa=p[3],
-            lift_gain=p[4], omega_s=p[5], G=p[6], C_L0=np.sqrt(p[7]), F=p[9],
-            wake_ratio=p[8] / 4.0, wake=True, y_absorbers=p[kernels.HEAD::5],
-            alpha2=1.0 / p[kernels.HEAD + 1::5], k=p[kernels.HEAD + 2::5],
-            gamma=p[kernels.HEAD + 3::5], c=p[kernels.HEAD + 4::5])
+            modal_mass=1.0 / p[P_INV_MASS], damping=p[P_DAMPING], stall_gain=0.0,
+            stiffness=p[P_STIFFNESS], kappa=p[P_KAPPA], lift_gain=p[P_LIFT],
+            omega_s=p[P_OMEGA_S], G=p[P_G], C_L0=np.sqrt(p[P_CL0_SQ]), F=p[P_F],
+            wake_ratio=p[P_WAKE_RATIO] / 4.0, wake=True, y_absorbers=p[HEAD + A_Y::s],
+            alpha2=1.0 / p[HEAD + A_INV_ALPHA2::s], k=p[HEAD + A_K::s],
+            gamma=p[HEAD + A_GAMMA::s], c=p[HEAD + A_C::s])
         omega, _ = structural_mode(params, tracked)
         assert tracked == pytest.approx(omega, rel=1e-12)
         assert structural_branch(p, tracked) == engine.branch
@@ -220,29 +316,28 @@ def test_one_decision_matches_the_reference_slow_flow_integrator() -> None:
     env = gym.make(SLOW, wind={"kind": "constant"}, **SHORT).unwrapped
     env.reset(seed=0)
     engine = env.engine
-    z0 = engine.z[0].copy()
+    z0 = engine.slow.z[0].copy()
     action = np.array([0.8, 0.2, -0.6, 1.0])
     env.step(action)
     # rebuild the same plant by hand from the documented mapping
     settings = engine.nominal_settings + np.clip(action - engine.nominal_settings, -0.25, 0.25)
     k, c = engine.mapping.physical(settings)
-    np.testing.assert_allclose(engine.k[0], k, rtol=1e-13)
+    np.testing.assert_allclose(engine.info(0)["stiffness"], k, rtol=1e-13)
     np.testing.assert_allclose(k, engine.mapping.k_nominal * (1 + 0.15 * settings[[0, 2]])
                                ** 2, rtol=1e-14)
+    p = engine.plant.params[0]
     params = RomParameters(
-        modal_mass=1.0 / engine.params[0, 0], damping=engine.params[0, 1], stall_gain=0.0,
-        stiffness=engine.params[0, 2], kappa=engine.params[0, 3],
-        lift_gain=engine.params[0, 4], omega_s=engine.params[0, 5], G=engine.params[0, 6],
-        C_L0=np.sqrt(engine.params[0, 7]), F=engine.params[0, 9],
-        wake_ratio=engine.params[0, 8] / 4.0, wake=True,
-        y_absorbers=engine.basis.y_absorbers, alpha2=1.0 / engine.params[0, kernels.HEAD + 1::5],
-        k=k, gamma=np.zeros(2), c=c)
+        modal_mass=1.0 / p[P_INV_MASS], damping=p[P_DAMPING], stall_gain=0.0,
+        stiffness=p[P_STIFFNESS], kappa=p[P_KAPPA], lift_gain=p[P_LIFT],
+        omega_s=p[P_OMEGA_S], G=p[P_G], C_L0=np.sqrt(p[P_CL0_SQ]), F=p[P_F],
+        wake_ratio=p[P_WAKE_RATIO] / 4.0, wake=True, y_absorbers=engine.basis.y_absorbers,
+        alpha2=1.0 / p[HEAD + A_INV_ALPHA2::ABSORBER_STRIDE], k=k, gamma=np.zeros(2), c=c)
     co = slow_flow_coefficients(params, engine.omega_nominal)
-    assert co.omega_y == pytest.approx(engine.omega_y[0], rel=1e-12)
+    assert co.omega_y == pytest.approx(engine.info(0)["structure_frequency"], rel=1e-12)
     _, states = integrate_slow_flow([z0[0], z0[1], z0[2], 0.0], co, 50.0, rtol=1e-11,
                                     atol=1e-14, method="dopri")
     a_ref = 2 * np.hypot(states[-1, 0], states[-1, 1]) * engine.sensor_gain
-    assert engine.amplitude[0] == pytest.approx(a_ref, rel=2e-3)
+    assert engine.info(0)["amplitude"] == pytest.approx(a_ref, rel=2e-3)
 
 
 def test_retuning_moves_the_structure_against_a_steady_wind() -> None:
@@ -287,7 +382,7 @@ def test_termination_at_the_amplitude_limit_and_never_nan() -> None:
     # a numerical failure: a non-finite parameter makes the integrator give up
     env = gym.make(SLOW, **SHORT).unwrapped
     env.reset(seed=0)
-    env.engine.base[2] = np.nan
+    env.engine.design.base[P_STIFFNESS] = np.nan
     obs, reward, terminated, _, info = env.step(np.zeros(4, dtype=np.float32))
     assert terminated and np.all(np.isfinite(obs)) and np.isfinite(reward)
     assert info["failure"]

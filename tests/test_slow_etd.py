@@ -100,10 +100,10 @@ def _decision_problems(count: int, seed: int = 0) -> tuple[list[np.ndarray], lis
     engine = env.engine
     states, vectors = [], []
     for _ in range(count):
-        states.append(engine.z[0].copy())
+        states.append(engine.slow.z[0].copy())
         env.step(env.action_space.sample())
         k = np.empty(SLOW_HEAD)
-        slow_vector_from_rom(engine.params[0], engine.omega_y[0], 0.0, k)
+        slow_vector_from_rom(engine.plant.params[0], engine.plant.omega_y[0], 0.0, k)
         vectors.append(k)
     return states, vectors, 2.0 * engine.sensor_gain / engine.amplitude_scale
 
@@ -199,7 +199,7 @@ def test_the_linearised_tail_of_a_warm_up_matches_a_tight_integration() -> None:
     for seed in range(12):
         env.reset(seed=seed)
         k = np.empty(SLOW_HEAD)
-        slow_vector_from_rom(engine.params[0], engine.omega_y[0], 0.0, k)
+        slow_vector_from_rom(engine.plant.params[0], engine.plant.omega_y[0], 0.0, k)
         start = np.array([0.0, 0.0, 0.5 * engine.free_wake])
         ref = _reference(start, k, 5000.0)
         y = start.copy()

@@ -27,6 +27,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from vivgym.envs import kernels
 from vivgym.envs.config import Actuation
+from vivgym.envs.layout import actuator_vector
 from vivgym.params import System
 
 __all__ = ["ActionMapping", "check_actions"]
@@ -86,16 +87,8 @@ class ActionMapping:
     @property
     def setup(self) -> NDArray[np.float64]:
         """The actuator entries of the kernels' ``setup`` vector
-        (:mod:`vivgym.envs.kernels`)."""
-        act = self.actuation
-        out = np.zeros(kernels.SETUP_SIZE)
-        out[kernels.S_RATE] = act.rate_limit
-        out[kernels.S_INCREMENT] = 1.0 if act.mode == "increment" else 0.0
-        out[kernels.S_DELTA] = act.frequency_range
-        out[kernels.S_CMIN] = act.damping_min
-        out[kernels.S_CMAX] = act.damping_max
-        out[kernels.S_SHARED] = 1.0 if act.shared else 0.0
-        return out
+        (:func:`vivgym.envs.layout.actuator_vector`; the others are 0)."""
+        return actuator_vector(self.actuation)
 
     def physical(self, settings: ArrayLike) -> tuple[NDArray, NDArray]:
         """``(k, c)`` of shape ``(..., n)`` for action-shaped settings ``(..., m)``."""

@@ -11,7 +11,6 @@ import numpy as np
 from gymnasium import spaces
 from numpy.typing import NDArray
 
-from vivgym.envs import kernels
 from vivgym.envs.actuation import check_actions
 from vivgym.envs.config import EnvConfig, load_env_config
 from vivgym.envs.engine import Engine, make_engine
@@ -19,29 +18,10 @@ from vivgym.envs.spaces import observation_space, observe
 
 __all__ = ["ConductorVIVEnv", "ConductorVIVSlowFlowEnv", "step_info"]
 
-_FAILURES = {1: "slow-flow step underflow", 2: "non-finite state",
-             3: "structural mode lost"}
-
-
 def step_info(engine: Engine, i: int, terms: bool = False) -> dict[str, Any]:
-    """The ``info`` of copy ``i``: physical readings and, after a step, the reward terms."""
-    values = np.empty(6)
-    kernels.readings(engine.amplitude, engine.omega_s, engine.omega_y, engine.terms,
-                     engine.status, i, values)
-    amplitude, omega_s, omega_y, term_a, term_e, status = values.tolist()
-    info: dict[str, Any] = {
-        "amplitude": amplitude,
-        "wind_speed": omega_s / engine.omega_ref,
-        "shedding_frequency": omega_s,
-        "structure_frequency": omega_y,
-        "detuning": (omega_s - omega_y) / engine.epsilon ** 2,
-        "stiffness": engine.k[i].copy(),
-        "damping": engine.c[i].copy(),
-        "failure": _FAILURES.get(int(status), ""),
-    }
-    if terms:
-        info["reward_terms"] = {"amplitude": term_a, "effort": term_e}
-    return info
+    """The ``info`` of copy ``i``: physical readings and, after a step, the reward terms
+    (:meth:`~vivgym.envs.engine.Engine.info`)."""
+    return engine.info(int(i), terms)
 
 
 class _ConductorEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
@@ -80,12 +60,13 @@ class _ConductorEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
             raise ValueError(f"options: none are supported, got {sorted(options)}")
         self._rng_list = [self.np_random]
         self.engine.reset(self._rows, self._rng_list)
+        info = self.engine.info(0)
         self._history.clear()
-        self._history.append(self.engine.amplitude[0] / self.engine.amplitude_scale)
+        self._history.append(info["amplitude"] / self.engine.amplitude_scale)
         self._needs_reset = False
         if self.render_mode == "human":
             self.render()
-        return observe(self.engine)[0], step_info(self.engine, 0)
+        return observe(self.engine)[0], info
 
     def step(self, action: NDArray[np.float32]
              ) -> tuple[NDArray[np.float32], float, bool, bool, dict[str, Any]]:
@@ -94,12 +75,13 @@ class _ConductorEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         a = check_actions(action, self._shape)
         engine = self.engine
         engine.step(a[None, :], self._rng_list)
-        self._history.append(engine.amplitude[0] / engine.amplitude_scale)
+        info = engine.info(0, True)
+        self._history.append(info["amplitude"] / engine.amplitude_scale)
         if self.render_mode == "human":
             self.render()
-        truncated = bool(engine.steps[0] >= self.config.episode_steps)
-        return (observe(engine)[0], engine.reward[0].item(), bool(engine.terminated[0]),
-                truncated, step_info(engine, 0, True))
+        truncated = bool(engine.decisions()[0] >= self.config.episode_steps)
+        reward, terminated = engine.outcome(0)
+        return observe(engine)[0], reward, terminated, truncated, info
 
     def render(self) -> NDArray[np.uint8] | None:
         if self.render_mode is None:

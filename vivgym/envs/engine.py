@@ -17,13 +17,22 @@ Per decision ``k`` (interval ``[kT, (k+1)T)``) of copy ``i``:
    envelope ``a = 2|Ã|``; ROM: the mean of ``sqrt(y² + (ẏ/ω̄_s)²)`` over the last shedding
    period).
 
-All randomness of an episode (wind history, sensor noise, initial phase) is drawn at reset
-from the copy's generator.
+These are the phases of :mod:`vivgym.envs.kernels` (actuate, configure, integrate, measure,
+score), written once and shared by both backends, single and vector environments, the
+evaluator and the oracle (:meth:`Engine.planning_batch`). All randomness of an episode (wind
+history, sensor noise, initial phase) is drawn at reset from the copy's generator.
+
+The engine's state is named (:mod:`vivgym.envs.layout`): :attr:`Engine.decision` (frozen
+scalars, packed once for the kernels), :attr:`Engine.design`, :attr:`Engine.plant`,
+:attr:`Engine.slow`, :attr:`Engine.outputs`, :attr:`Engine.tables`. Environments, rendering and
+agents read it only through the engine's methods (:meth:`Engine.observation`,
+:meth:`Engine.info`, :meth:`Engine.rewards`, :meth:`Engine.settings_of`, …).
 """
 
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -31,6 +40,26 @@ from numpy.typing import NDArray
 from vivgym.envs import kernels
 from vivgym.envs.actuation import ActionMapping
 from vivgym.envs.config import EnvConfig
+from vivgym.envs.layout import (
+    FAILURES,
+    NO_MODE,
+    NOT_FINITE,
+    OK,
+    TERM_AMPLITUDE,
+    TERM_EFFORT,
+    WAKE_OBSERVATION_MAX,
+    DecisionParams,
+    Design,
+    Outputs,
+    Plant,
+    SlowState,
+    Tables,
+    amplitudes_polar,
+    decision_params,
+    wake_amplitudes,
+    wake_from_polar,
+    wake_polar,
+)
 from vivgym.physics.basis import modal_basis
 from vivgym.physics.integrators import LawsonBatch
 from vivgym.physics.rom import rom_parameters, state_size
@@ -38,9 +67,12 @@ from vivgym.physics.slowflow import absorber_amplitudes, structural_branch
 from vivgym.physics.states import complex_amplitudes, rom_state
 from vivgym.wind import sample_wind, sample_winds
 
-__all__ = ["BACKENDS", "Engine", "RomEngine", "SlowFlowEngine", "make_engine"]
+__all__ = ["BACKENDS", "Engine", "PlanningBatch", "RomEngine", "SlowFlowEngine", "make_engine"]
 
 BACKENDS = ("rom", "slowflow")
+
+_FAILURE_TEXT = np.array([FAILURES.get(code, "") for code in range(max(FAILURES) + 1)])
+"""``info["failure"]`` by status code."""
 
 
 class Engine:
@@ -54,6 +86,17 @@ class Engine:
         Number of copies ``B``.
     parallel : bool
         Spread copies over threads (vector environments).
+
+    Attributes
+    ----------
+    decision : DecisionParams
+        The decision's scalars (packed once into the kernels' ``setup`` vector).
+    design : Design
+        Nominal ROM vector and absorbers (constant).
+    plant, slow, outputs, tables : Plant, SlowState, Outputs, Tables
+        Per-copy state, slow-flow state (the ROM's warm-up), results of the last decision and
+        episode tables (:mod:`vivgym.envs.layout`). Read them through the methods below; the
+        arrays are the kernels' and change in place.
     """
 
     backend = ""
@@ -66,121 +109,92 @@ class Engine:
         self.basis = modal_basis(system)
         self.omega_nominal = float(self.basis.omega)
         rom0 = rom_parameters(system, self.basis, self.omega_nominal)
-        self.base = rom0.vector
+        base = rom0.vector
         self.structural_damping = rom0.damping - rom0.stall_gain / rom0.omega_s
         self.stall_gain = rom0.stall_gain
         self.lift_gain = rom0.lift_gain
-        self.branch = int(structural_branch(self.base, self.omega_nominal))
+        self.branch = int(structural_branch(base, self.omega_nominal))
         self.omega_ref = float(system.shedding_frequency(self.omega_nominal, cfg.detuning))
         self.epsilon = system.scaling.epsilon if system.scaling.starred else 1.0
         self.sensor_gain = abs(float(self.basis.shape.derivative(cfg.sensor.position)))
         self.free_wake = rom0.C_L0 / math.sqrt(rom0.wake_ratio)  # q of the uncoupled wake
-        self.mapping = ActionMapping.for_system(system, cfg.actuation)
-        self.n_absorbers = self.mapping.n_absorbers
+        self.mapping = mapping = ActionMapping.for_system(system, cfg.actuation)
+        self.n_absorbers = mapping.n_absorbers
         self.batch = batch
         self.parallel = parallel
-        self.nominal_settings = self.mapping.nominal_settings()
-        m = self.mapping.action_size
-        self.settings = np.tile(self.nominal_settings, (batch, 1))
-        self.k = np.tile(self.mapping.k_nominal, (batch, 1))
-        self.c = np.tile(self.mapping.c_nominal, (batch, 1))
-        self.params = np.tile(self.base, (batch, 1))
-        self.omega_y = np.full(batch, self.omega_nominal)
-        self.omega_s = np.full(batch, self.omega_ref)
-        self.steps = np.zeros(batch, dtype=np.int64)
-        horizon = cfg.episode_steps + 1
-        # (decision, copy): the copies' readings of one decision lie together in memory
-        self.wind = np.ones((horizon, batch))
-        self.noise = np.zeros((horizon, batch))
-        self.filled = np.full(batch, horizon)
-        self.phase = np.zeros(batch)
-        self.amplitude = np.zeros(batch)
-        self.status = np.zeros(batch, dtype=np.int64)
-        self._h = np.full(batch, 1.0)
-        self.change = np.zeros((batch, m))
-        self.terms = np.zeros((batch, 2))
-        self.reward = np.zeros(batch)
-        self.terminated = np.zeros(batch, dtype=np.bool_)
-        setup = self.mapping.setup
-        setup[kernels.S_STRUCTURAL] = self.structural_damping
-        setup[kernels.S_STALL] = self.stall_gain
-        setup[kernels.S_LIFT] = self.lift_gain
-        setup[kernels.S_LIFT_SCALES] = 1.0 if cfg.lift_scales_with_speed else 0.0
-        setup[kernels.S_OMEGA_REF] = self.omega_ref
-        setup[kernels.S_T] = cfg.decision_interval
-        setup[kernels.S_RTOL] = cfg.integrator.rtol
-        setup[kernels.S_ATOL] = cfg.integrator.atol
-        setup[kernels.S_ETD] = 1.0 if cfg.integrator.method == "etd" else 0.0
-        setup[kernels.S_STEP_PHASE] = cfg.integrator.step_phase
-        setup[kernels.S_BRANCH] = self.branch
-        setup[kernels.S_SENSOR_GAIN] = self.sensor_gain
-        setup[kernels.S_AREF] = 1.0
-        setup[kernels.S_LIMIT] = cfg.amplitude_limit
-        setup[kernels.S_FRANGE] = cfg.sensor.frequency_range
-        setup[kernels.S_NOISE] = cfg.sensor.frequency_noise
-        setup[kernels.S_W_AMPLITUDE] = cfg.reward.amplitude
-        setup[kernels.S_W_EFFORT] = cfg.reward.effort
-        self.setup = setup
-        self.amplitude_scale = (float(cfg.amplitude_scale) if cfg.amplitude_scale != "auto"
-                                else self._auto_scale())
-        self.setup[kernels.S_AREF] = self.amplitude_scale
+        self.nominal_settings = mapping.nominal_settings()
+        self.design = Design(base, mapping.k_nominal, mapping.c_unit)
+        self.plant = self._nominal_plant(batch)
+        self.slow = SlowState.at_rest(batch, self.free_wake)
+        self.outputs = Outputs.empty(batch)
+        self.tables = Tables.steady(cfg.episode_steps + 1, batch)
+        self._all = np.arange(batch)
+        decision = decision_params(cfg, structural=self.structural_damping,
+                                   stall_gain=self.stall_gain, lift_gain=self.lift_gain,
+                                   omega_ref=self.omega_ref, branch=self.branch,
+                                   sensor_gain=self.sensor_gain)
+        self._use(decision)
+        if cfg.amplitude_scale != "auto":
+            self.amplitude_scale = float(cfg.amplitude_scale)
+        else:
+            self.amplitude_scale = self._auto_scale()
+        self._use(decision.with_scale(self.amplitude_scale))
 
     # --- configuration ---------------------------------------------------------------------
 
+    def _use(self, decision: DecisionParams) -> None:
+        self.decision = decision
+        self._setup = decision.vector()
+
+    def _nominal_plant(self, batch: int) -> Plant:
+        m = self.mapping
+        return Plant.nominal(batch, self.nominal_settings, m.k_nominal, m.c_nominal,
+                             self.design.base, self.omega_nominal, self.omega_ref)
+
     def _auto_scale(self) -> float:
         """Steady sensor amplitude of the nominal system at the reference wind (slow flow)."""
-        params = self.base[None, :].copy()
         rows = np.zeros(1, dtype=np.int64)
-        k, c = np.empty((1, self.n_absorbers)), np.empty((1, self.n_absorbers))
-        kernels.configure(params, self.base, self.nominal_settings[None, :],
-                          self.mapping.k_nominal, self.mapping.c_unit, k, c, np.ones((1, 1)),
-                          np.zeros(1, dtype=np.int64), np.empty(1), rows, self.setup)
-        z, _, status = self._settle(params, np.array([self.omega_nominal]),
-                                    max(self.config.warmup_time, 20000.0))
-        scale = self.sensor_gain * 2.0 * math.hypot(z[0, 0], z[0, 1])
-        if status[0] != kernels.OK or not scale > 1e-12:
+        plant = self._nominal_plant(1)
+        kernels.configure(plant, self.design, Tables.steady(1, 1), rows, self._setup)
+        slow = SlowState.at_rest(1, self.free_wake)
+        self._settle(plant, slow, rows, max(self.config.warmup_time, 20000.0))
+        scale = kernels.sensor_amplitude(self.sensor_gain, slow.z[0, 0], slow.z[0, 1])
+        if plant.status[0] != OK or not scale > 1e-12:
             raise ValueError("amplitude_scale: 'auto' finds no vibration of the nominal system "
                              "at the reference wind; give a number")
         return scale
 
-    def _configure(self, rows: NDArray) -> None:
-        """Absorbers and flow of copies ``rows`` from their settings and current wind."""
-        kernels.configure(self.params, self.base, self.settings, self.mapping.k_nominal,
-                          self.mapping.c_unit, self.k, self.c, self.wind, self.steps,
-                          self.omega_s, np.asarray(rows, dtype=np.int64), self.setup)
-
-    def _settle(self, params: NDArray, omega_y: NDArray, duration: float
-                ) -> tuple[NDArray, NDArray, NDArray]:
-        """Slow-flow states after ``duration`` from rest with the free wake."""
-        z = np.zeros((len(params), 3))
-        z[:, 2] = 0.5 * self.free_wake
-        h = np.full(len(params), 1.0)
-        status = np.zeros(len(params), dtype=np.int64)
+    def _settle(self, plant: Plant, slow: SlowState, rows: NDArray, duration: float) -> None:
+        """Slow-flow states of copies ``rows`` after ``duration`` from rest with the free wake
+        (and their structural frequencies and status), in place."""
+        slow.z[rows] = 0.0
+        slow.z[rows, 2] = 0.5 * self.free_wake
+        slow.h[rows] = 1.0
         if duration > 0.0:
-            rows = np.arange(len(params))
             if self.parallel:
-                kernels.slow_settle_parallel(z, h, params, omega_y, rows, duration, status,
-                                             self.setup, kernels.chunk_size(len(rows)))
+                kernels.slow_settle_parallel(plant, slow, rows, duration, self._setup,
+                                             kernels.chunk_size(len(rows)))
             else:
-                kernels.slow_settle(z, h, params, omega_y, rows, duration, status, self.setup)
+                kernels.slow_settle(plant, slow, rows, duration, self._setup)
         else:
-            kernels.track_frequencies(params, self.branch, omega_y)
-        return z, h, status
+            plant.status[rows] = OK
+            kernels.track_frequencies(plant, rows, self._setup)
 
     def _extend_wind(self, i: int, rng: np.random.Generator) -> None:
         """Continue copy ``i``'s wind (and noise) by another episode length."""
         cfg = self.config
         n = cfg.episode_steps
-        start = self.filled[i]
-        if start + n > self.wind.shape[0]:
+        t = self.tables
+        start = t.filled[i]
+        if start + n > t.wind.shape[0]:
             grow = ((0, n), (0, 0))
-            self.wind = np.pad(self.wind, grow, constant_values=1.0)
-            self.noise = np.pad(self.noise, grow)
+            t = self.tables = t._replace(wind=np.pad(t.wind, grow, constant_values=1.0),
+                                         noise=np.pad(t.noise, grow))
         times = cfg.decision_interval * np.arange(start - 1, start + n)
-        last = math.log(self.wind[start - 1, i] / cfg.wind.speed)
-        self.wind[start:start + n, i] = sample_wind(cfg.wind, times, rng, initial=last)[1:]
-        self.noise[start:start + n, i] = rng.standard_normal(n)
-        self.filled[i] = start + n
+        last = math.log(t.wind[start - 1, i] / cfg.wind.speed)
+        t.wind[start:start + n, i] = sample_wind(cfg.wind, times, rng, initial=last)[1:]
+        t.noise[start:start + n, i] = rng.standard_normal(n)
+        t.filled[i] = start + n
 
     # --- episodes ----------------------------------------------------------------------------
 
@@ -191,32 +205,32 @@ class Engine:
         times = cfg.decision_interval * np.arange(horizon)
         generators = [rngs[i] for i in rows]
         rows = np.asarray(rows, dtype=np.int64)
-        kernels.put_histories(self.wind, sample_winds(cfg.wind, times, generators), rows)
+        t, p = self.tables, self.plant
+        kernels.put_histories(t.wind, sample_winds(cfg.wind, times, generators), rows)
         noise = np.empty((len(rows), horizon))
         for j, rng in enumerate(generators):  # each generator: wind, then noise, then phase
             noise[j] = rng.standard_normal(horizon)
-            self.phase[rows[j]] = 2.0 * math.pi * rng.random()  # = rng.uniform(0, 2π)
-        kernels.put_histories(self.noise, noise, rows)
-        self.filled[rows] = horizon
-        self.steps[rows] = 0
-        self.settings[rows] = self.nominal_settings
-        self.change[rows] = 0.0
-        self._configure(rows)
-        self.omega_y[rows] = self.omega_nominal
+            t.phase[rows[j]] = 2.0 * math.pi * rng.random()  # = rng.uniform(0, 2π)
+        kernels.put_histories(t.noise, noise, rows)
+        t.filled[rows] = horizon
+        p.steps[rows] = 0
+        p.settings[rows] = self.nominal_settings
+        p.change[rows] = 0.0
+        kernels.configure(p, self.design, t, rows, self._setup)
+        p.omega_y[rows] = self.omega_nominal
         self._warm_start(rows)
 
     def step(self, actions: NDArray, rngs: list[np.random.Generator],
              active: NDArray | None = None) -> None:
         """Apply validated actions ``(B, m)`` to every copy and advance one decision.
 
-        Results are left in :attr:`amplitude`, :attr:`change` (how far each setting moved),
-        :attr:`terms` (amplitude and effort reward terms), :attr:`reward`,
-        :attr:`terminated` and :attr:`status` (a failed copy keeps its last finite state).
-        ``active`` (bool, ``(B,)``) marks the copies whose episode goes on; the others are
-        about to be reset and draw nothing from their generator.
+        Results are read by :meth:`observation`, :meth:`rewards`, :meth:`outcome`,
+        :meth:`info` (a failed copy keeps its last finite state). ``active`` (bool, ``(B,)``)
+        marks the copies whose episode goes on; the others are about to be reset and draw
+        nothing from their generator.
         """
-        if kernels.wind_due(self.steps, self.filled):
-            extend = self.steps + 1 >= self.filled
+        if kernels.wind_due(self.plant.steps, self.tables.filled):
+            extend = self.plant.steps + 1 >= self.tables.filled
             if active is not None:
                 extend &= active
             for i in np.flatnonzero(extend):
@@ -225,20 +239,115 @@ class Engine:
 
     # --- readings ------------------------------------------------------------------------------
 
+    def observation(self) -> NDArray[np.float32]:
+        """Observations of every copy, shape ``(B, obs_dim)`` (layout:
+        :mod:`vivgym.envs.spaces`)."""
+        cfg = self.config
+        p = self.plant
+        m = self.mapping.action_size
+        full = cfg.observation == "full"
+        obs = np.empty((self.batch, 2 + m + (4 if full else 0)), dtype=np.float32)
+        kernels.observe_sensors(p, self.outputs, self.tables, obs, self._setup)
+        if full:
+            _, q, gamma = self.slow_state()
+            detuning = (p.omega_s - p.omega_y) / (2.0 * self.omega_ref
+                                                  * cfg.sensor.frequency_range)
+            obs[:, 2 + m] = np.clip(q / self.free_wake, 0.0, WAKE_OBSERVATION_MAX)
+            obs[:, 3 + m] = np.cos(gamma)
+            obs[:, 4 + m] = np.sin(gamma)
+            obs[:, 5 + m] = np.clip(np.nan_to_num(detuning), -1.0, 1.0)
+        return obs
+
+    def rewards(self) -> tuple[dict[str, NDArray], NDArray, NDArray]:
+        """Copies of every copy's reward terms (``amplitude``, ``effort``), rewards and
+        terminations after a step (:mod:`vivgym.envs.spaces`)."""
+        o = self.outputs
+        terms = {"amplitude": o.terms[:, TERM_AMPLITUDE].copy(),
+                 "effort": o.terms[:, TERM_EFFORT].copy()}
+        return terms, o.reward.copy(), o.terminated.copy()
+
+    def outcome(self, i: int) -> tuple[float, bool]:
+        """``(reward, terminated)`` of copy ``i`` after a step."""
+        return self.outputs.reward[i].item(), bool(self.outputs.terminated[i])
+
+    def info(self, rows: int | NDArray | None = None, terms: bool = False) -> dict[str, Any]:
+        """The ``info`` of copy ``rows`` (an int: Python scalars, as a single environment
+        returns it) or of copies ``rows`` (indices, or ``None`` for all: arrays, as a vector
+        environment returns it); the same keys and formulas either way.
+
+        Keys: ``amplitude`` (sensor amplitude ``A``), ``wind_speed`` ``u``,
+        ``shedding_frequency`` ``ω̄_s``, ``structure_frequency`` ``ω_y``, ``detuning``
+        ``(ω̄_s − ω_y)/ε²``, ``stiffness`` ``k_p`` and ``damping`` ``c_p`` (shape ``(n,)`` per
+        copy), ``failure`` (``""`` or why the integration failed) and, if ``terms``,
+        ``reward_terms`` (``amplitude``, ``effort``).
+        """
+        p, o = self.plant, self.outputs
+        if isinstance(rows, (int, np.integer)):
+            values = np.empty(6)
+            kernels.readings(p, o, int(rows), values)
+            amplitude, omega_s, omega_y, term_a, term_e, status = values.tolist()
+            failure: Any = FAILURES.get(int(status), "")
+            k, c = p.k[rows].copy(), p.c[rows].copy()
+        else:
+            at = slice(None) if rows is None else np.asarray(rows, dtype=np.int64)
+            amplitude, omega_s, omega_y = o.amplitude[at], p.omega_s[at], p.omega_y[at]
+            term_a, term_e = o.terms[at, TERM_AMPLITUDE], o.terms[at, TERM_EFFORT]
+            failure = _FAILURE_TEXT[p.status[at]]
+            k, c = p.k[at], p.c[at]
+            if rows is None:
+                amplitude, omega_s, omega_y = amplitude.copy(), omega_s.copy(), omega_y.copy()
+                k, c = k.copy(), c.copy()
+        info: dict[str, Any] = {
+            "amplitude": amplitude,
+            "wind_speed": omega_s / self.omega_ref,
+            "shedding_frequency": omega_s,
+            "structure_frequency": omega_y,
+            "detuning": (omega_s - omega_y) / self.epsilon ** 2,
+            "stiffness": k,
+            "damping": c,
+            "failure": failure,
+        }
+        if terms:
+            info["reward_terms"] = {"amplitude": term_a, "effort": term_e}
+        return info
+
+    def settings_of(self, rows: int | NDArray) -> NDArray:
+        """A copy of the current settings of copy (or copies) ``rows``."""
+        return self.plant.settings[rows].copy()
+
+    def effort_of(self, i: int) -> float:
+        """``Σ_j Δs_j²``: the squared change of copy ``i``'s settings in the last decision."""
+        return float(np.sum(self.plant.change[i] ** 2))
+
+    def decisions(self) -> NDArray[np.int64]:
+        """Decisions taken by each copy in its episode (a copy)."""
+        return self.plant.steps.copy()
+
     def measured_frequency(self) -> NDArray:
         """Noisy reading of the shedding frequency of each copy's next interval."""
         out = np.empty(self.batch)
-        kernels.measured_frequencies(self.wind, self.noise, self.steps, self.setup, out)
+        kernels.measured_frequencies(self.tables, self.plant, self._setup, out)
         return self.omega_ref * out
 
     def detuning(self) -> NDArray:
         """``σ = (ω̄_s − ω_y)/ε²`` of the last interval (paper units)."""
-        return (self.omega_s - self.omega_y) / self.epsilon ** 2
+        return (self.plant.omega_s - self.plant.omega_y) / self.epsilon ** 2
 
     def slow_state(self) -> tuple[NDArray, NDArray, NDArray]:
         """``(a, q, Γ)`` of each copy: modal cable amplitude, wake amplitude, phase of the
         wake ahead of the cable."""
         raise NotImplementedError
+
+    def planning_batch(self, count: int, i: int = 0) -> PlanningBatch:
+        """``count`` candidates of copy ``i``'s plant, started from its current slow state
+        (:meth:`slow_state`, either backend) and settings in a steady wind at its measured
+        shedding frequency (model-based planning, :class:`PlanningBatch`)."""
+        u = self.measured_frequency()[i] / self.omega_ref
+        a, q, gamma = self.slow_state()
+        w = self.plant.omega_y[i]
+        return PlanningBatch(self, count, u, wake_from_polar(a[i], q[i], gamma[i]),
+                             w if math.isfinite(w) else self.omega_nominal,
+                             self.plant.settings[i])
 
     # backend hooks
     def _warm_start(self, rows: NDArray) -> None:
@@ -254,7 +363,72 @@ class Engine:
 
     def _phi(self, i: int) -> NDArray:
         """Copy ``i``'s suspended-mass amplitudes in its current structural mode."""
-        return absorber_amplitudes(self.params[i], self.omega_y[i])
+        return absorber_amplitudes(self.plant.params[i], self.plant.omega_y[i])
+
+
+class PlanningBatch:
+    """Candidates of one copy's plant on the slow flow, driven through the engine's phases
+    (:mod:`vivgym.envs.kernels`) in a steady wind ``u`` (made by :meth:`Engine.planning_batch`).
+
+    Parameters
+    ----------
+    engine : Engine
+        The plant (its design and decision parameters).
+    count : int
+        Number of candidates ``n``.
+    u : float
+        Wind speed (``ω̄_s = u ω_ref``).
+    z : ndarray, shape (3,)
+        Starting slow state ``(Re u, Im u, b)`` of every candidate.
+    omega_y : float
+        Starting structural frequency.
+    settings : ndarray, shape (m,)
+        Starting settings.
+    """
+
+    def __init__(self, engine: Engine, count: int, u: float, z: NDArray, omega_y: float,
+                 settings: NDArray) -> None:
+        m = engine.mapping
+        self._design = engine.design
+        self._setup = engine._setup
+        self._relative_gain = engine.sensor_gain / engine.amplitude_scale
+        self.interval = engine.config.decision_interval
+        self.rows = np.arange(count)
+        self.plant = Plant.nominal(count, settings, m.k_nominal, m.c_nominal,
+                                   engine.design.base, omega_y, engine.omega_ref)
+        self.tables = Tables.steady(1, count, u)
+        self.slow = SlowState(np.tile(z, (count, 1)), np.full(count, 1.0))
+
+    def move(self, targets: NDArray) -> None:
+        """One decision towards ``targets`` ``(n, m)``: actuate, configure, integrate ``T``."""
+        kernels.actuate(self.plant, targets, self._setup)
+        kernels.configure(self.plant, self._design, self.tables, self.rows, self._setup)
+        kernels.slow_settle(self.plant, self.slow, self.rows, self.interval, self._setup)
+
+    def hold(self, settings: NDArray) -> None:
+        """Put the candidates at ``settings`` ``(n, m)`` (configure, no integration)."""
+        self.plant.settings[:] = settings
+        kernels.configure(self.plant, self._design, self.tables, self.rows, self._setup)
+
+    def settle(self, duration: float) -> None:
+        """Integrate every candidate over ``duration`` at its current parameters."""
+        kernels.slow_settle(self.plant, self.slow, self.rows, duration, self._setup)
+
+    def envelope(self) -> NDArray:
+        """``|Ã|`` of each candidate (half its modal cable amplitude)."""
+        z = self.slow.z
+        return np.hypot(z[:, 0], z[:, 1])
+
+    def relative_amplitude(self) -> NDArray:
+        """Sensor amplitude over ``a_ref`` of each candidate."""
+        z = self.slow.z
+        out = np.empty(len(z))
+        kernels.sensor_amplitudes(self._relative_gain, z[:, 0], z[:, 1], out)
+        return out
+
+    def ok(self) -> NDArray[np.bool_]:
+        """Candidates whose integration has not failed."""
+        return self.plant.status == OK
 
 
 class SlowFlowEngine(Engine):
@@ -262,39 +436,28 @@ class SlowFlowEngine(Engine):
 
     backend = "slowflow"
 
-    def __init__(self, config: EnvConfig, batch: int = 1, *, parallel: bool = False) -> None:
-        super().__init__(config, batch, parallel=parallel)
-        self.z = np.zeros((batch, 3))
-        self.z[:, 2] = 0.5 * self.free_wake
-
     def _warm_start(self, rows: NDArray) -> None:
-        omega = self.omega_y[rows]
-        z, h, status = self._settle(self.params[rows], omega, self.config.warmup_time)
-        self.z[rows], self._h[rows], self.status[rows] = z, h, status
-        self.omega_y[rows] = omega
-        self.amplitude[rows] = self.sensor_gain * 2.0 * np.hypot(z[:, 0], z[:, 1])
+        self._settle(self.plant, self.slow, rows, self.config.warmup_time)
+        kernels.slow_measure(self.slow, self.outputs, rows, self._setup)
 
     def _decide(self, actions: NDArray) -> None:
-        arrays = (self.settings, actions, self.change, self.mapping.k_nominal,
-                  self.mapping.c_unit, self.k, self.c, self.params, self.base, self.wind,
-                  self.noise, self.steps, self.omega_s, self.omega_y, self.z, self._h,
-                  self.amplitude, self.status, self.terms, self.reward, self.terminated,
-                  self.setup)
+        state = (self.plant, self.design, self.tables, self.slow, self.outputs, actions,
+                 self._setup)
         if self.parallel:
-            kernels.slow_decision_parallel(*arrays, kernels.chunk_size(self.batch))
+            kernels.slow_decision_parallel(*state, kernels.chunk_size(self.batch))
         else:
-            kernels.slow_decision(*arrays)
+            kernels.slow_decision(*state)
 
     def slow_state(self) -> tuple[NDArray, NDArray, NDArray]:
-        a = 2.0 * np.hypot(self.z[:, 0], self.z[:, 1])
-        return a, 2.0 * self.z[:, 2], -np.arctan2(self.z[:, 1], self.z[:, 0])
+        return wake_polar(self.slow.z)
 
     def cable_snapshot(self, i: int) -> tuple[float, NDArray]:
-        t = self.steps[i] * self.config.decision_interval
-        A = complex(self.z[i, 0], self.z[i, 1]) * np.exp(1j * (self.omega_s[i] * t
-                                                                + self.phase[i]))
-        y = 2.0 * A.real
+        t = self.plant.steps[i] * self.config.decision_interval
+        A, _ = wake_amplitudes(self.slow.z[i:i + 1],
+                               self.plant.omega_s[i] * t + self.tables.phase[i])
+        y = 2.0 * float(A[0].real)
         return y, self._phi(i) * y
+
 
 class RomEngine(Engine):
     """The Galerkin ROM (paper Eq. 38), Lawson-integrated; state ``(y, ẏ, q, q̇, v, v̇, …)``."""
@@ -306,7 +469,7 @@ class RomEngine(Engine):
         self.x = np.zeros((batch, state_size(self.n_absorbers)))
         spp = config.integrator.steps_per_period
         precision = config.integrator.precision if batch > 1 else "float64"
-        self.lawson = LawsonBatch(self.params.copy(), spp, precision)
+        self.lawson = LawsonBatch(self.plant.params.copy(), spp, precision)
         self.steps_per_period = spp
         # One step count for every copy and wind (so that a copy steps identically alone or in
         # a batch): spp steps per period up to the frequency sensor's upper limit.
@@ -315,42 +478,39 @@ class RomEngine(Engine):
                            spp + 1)
 
     def _warm_start(self, rows: NDArray) -> None:
-        omega = self.omega_y[rows]
-        z, _, status = self._settle(self.params[rows], omega, self.config.warmup_time)
-        self.omega_y[rows] = omega
-        self.status[rows] = status
-        turn = np.exp(1j * self.phase[rows])
-        a = (z[:, 0] + 1j * z[:, 1]) * turn
-        b = z[:, 2] * turn
+        p = self.plant
+        self._settle(p, self.slow, rows, self.config.warmup_time)
+        a, b = wake_amplitudes(self.slow.z[rows], self.tables.phase[rows])
         phi = np.stack([self._phi(int(i)) for i in rows]) if len(rows) else \
             np.zeros((0, self.n_absorbers))
-        self.x[rows] = rom_state(a, b, phi, omega, self.omega_s[rows])
-        self.amplitude[rows] = self.sensor_gain * 2.0 * np.abs(a)
+        self.x[rows] = rom_state(a, b, phi, p.omega_y[rows], p.omega_s[rows])
+        amplitude = np.empty(len(rows))
+        kernels.sensor_amplitudes(self.sensor_gain, a.real, a.imag, amplitude)
+        self.outputs.amplitude[rows] = amplitude
 
     def _decide(self, actions: NDArray) -> None:
-        kernels.settings_step(self.settings, actions, self.change, self.mapping.k_nominal,
-                              self.mapping.c_unit, self.k, self.c, self.setup)
-        self._configure(np.arange(self.batch))
+        p, o = self.plant, self.outputs
+        kernels.prepare(p, self.design, self.tables, actions, self._setup)
         spp = self.steps_per_period
         T = self.config.decision_interval
-        self.lawson.set_params(self.params, h=T / self.n_steps)
+        self.lawson.set_params(p.params, h=T / self.n_steps)
         x, _ = self.lawson.advance(self.x, self.n_steps - spp)
         x, records = self.lawson.advance(x, spp, stride=1)
+        # measure: the mean envelope sqrt(y² + (ẏ/ω̄_s)²) over the last shedding period
         envelope = np.sqrt(records[:, :, 0] ** 2
-                           + (records[:, :, 1] / self.omega_s[:, None]) ** 2).mean(axis=1)
-        kernels.track_frequencies(self.params, self.branch, self.omega_y)
+                           + (records[:, :, 1] / p.omega_s[:, None]) ** 2).mean(axis=1)
+        kernels.track_frequencies(p, self._all, self._setup)
         ok = np.all(np.isfinite(x), axis=1) & np.isfinite(envelope)
-        self.status = np.where(ok, kernels.OK, kernels.NOT_FINITE).astype(np.int64)
-        self.status[~np.isfinite(self.omega_y)] = kernels.NO_MODE
+        p.status[:] = np.where(ok, OK, NOT_FINITE)
+        p.status[~np.isfinite(p.omega_y)] = NO_MODE
         self.x = np.where(ok[:, None], x, self.x)
-        self.amplitude = np.where(ok, self.sensor_gain * envelope, self.amplitude)
-        self.steps += 1
-        kernels.score(self.amplitude, self.change, self.status, self.terms, self.reward,
-                      self.terminated, self.setup)
+        o.amplitude[:] = np.where(ok, self.sensor_gain * envelope, o.amplitude)
+        p.steps[:] += 1
+        kernels.score(p, o, self._setup)
 
     def slow_state(self) -> tuple[NDArray, NDArray, NDArray]:
-        A, B = complex_amplitudes(self.x, self.omega_y, self.omega_s)
-        return 2.0 * np.abs(A), 2.0 * np.abs(B), np.angle(B) - np.angle(A)
+        return amplitudes_polar(*complex_amplitudes(self.x, self.plant.omega_y,
+                                                    self.plant.omega_s))
 
     def cable_snapshot(self, i: int) -> tuple[float, NDArray]:
         return float(self.x[i, 0]), self.x[i, 4::2].copy()

@@ -1,17 +1,33 @@
 """Compiled kernels of the environments, built from the physics kernels.
 
-One ROM parameter vector per copy (layout :data:`vivgym.physics.rom.HEAD`) is the single
-description of the plant: the ROM integrates it, and the slow flow takes its coefficients from
-it (:func:`~vivgym.physics.slowflow.slow_vector_from_rom`) about the structural mode followed
-by branch (:func:`~vivgym.physics.slowflow.branch_frequency`).
+One ROM parameter vector per copy (layout :data:`vivgym.physics.rom.HEAD`, fields ``P_*`` and
+``A_*``) is the single description of the plant: the ROM integrates it, and the slow flow takes
+its coefficients from it (:func:`~vivgym.physics.slowflow.slow_vector_from_rom`) about the
+structural mode followed by branch (:func:`~vivgym.physics.slowflow.branch_frequency`).
 
-Every equation of a decision (actuator, absorber settings, flow, sensor, reward; see
-:mod:`vivgym.envs.actuation` and :mod:`vivgym.envs.spaces` for their statement) is written once
-here as a per-copy function; the batch functions loop over copies, serially (single
-environments) or over threads (vector environments), so both step alike: to round-off, as numba
-compiles the serial and the parallel loop separately and the last bit of a Newton root (the
-structural frequency) can differ between them. Scalars travel
-in one ``setup`` vector (indices ``S_*``) to keep calls cheap.
+A decision is five phases, each written once here as a per-copy inline function (see
+:mod:`vivgym.envs.actuation` and :mod:`vivgym.envs.spaces` for their statement):
+
+1. :func:`_actuate` — the actuator moves the settings towards/along the action;
+2. :func:`_configure` — settings → ``k_p``, ``c_p``; wind ``u_k`` → ``ω̄_s`` and the flow terms;
+   both into the copy's ROM parameter vector;
+3. integrate over ``T`` — the slow flow here (:func:`_integrate_slow`), the ROM in
+   :class:`~vivgym.physics.integrators.LawsonBatch`;
+4. :func:`_measure` — the sensor amplitude (:func:`sensor_amplitude`);
+5. :func:`_score` — reward terms, reward and termination.
+
+The fused slow-flow decision (:func:`slow_decision`) composes them per copy; the ROM path
+(:func:`prepare`, then :func:`score`) and the oracle's planning batch
+(:class:`~vivgym.envs.engine.PlanningBatch`: :func:`actuate`, :func:`configure`,
+:func:`slow_settle`) call the same functions. The batch functions loop over copies, serially
+(single environments) or over threads (vector environments), so both step alike: to round-off,
+as numba compiles the serial and the parallel loop separately and the last bit of a Newton
+root (the structural frequency) can differ between them.
+
+Kernels take the engine's named state (:mod:`vivgym.envs.layout`: ``Plant``, ``Design``,
+``Tables``, ``SlowState``, ``Outputs``, named tuples of arrays) and the scalars of
+:class:`~vivgym.envs.layout.DecisionParams` packed in one ``setup`` vector (indices ``S_*``,
+defined in :mod:`vivgym.envs.layout` only) to keep calls cheap.
 """
 
 from __future__ import annotations
@@ -22,38 +38,84 @@ import numba
 import numpy as np
 from numpy.typing import NDArray
 
-from vivgym.physics.rom import HEAD, flow_damping
+from vivgym.envs.layout import (
+    NO_MODE,
+    NOT_FINITE,
+    OK,
+    S_AREF,
+    S_ATOL,
+    S_BRANCH,
+    S_CMAX,
+    S_CMIN,
+    S_DELTA,
+    S_ETD,
+    S_FRANGE,
+    S_INCREMENT,
+    S_LIFT,
+    S_LIFT_SCALES,
+    S_LIMIT,
+    S_NOISE,
+    S_OMEGA_REF,
+    S_RATE,
+    S_RTOL,
+    S_SENSOR_GAIN,
+    S_SHARED,
+    S_STALL,
+    S_STEP_PHASE,
+    S_STRUCTURAL,
+    S_T,
+    S_W_AMPLITUDE,
+    S_W_EFFORT,
+    TERM_AMPLITUDE,
+    TERM_EFFORT,
+    UNDERFLOW,
+    Design,
+    Outputs,
+    Plant,
+    SlowState,
+    Tables,
+)
+from vivgym.physics.rom import (
+    A_C,
+    A_K,
+    ABSORBER_STRIDE,
+    HEAD,
+    P_DAMPING,
+    P_LIFT,
+    P_OMEGA_S,
+    flow_damping,
+)
 from vivgym.physics.slow_etd import advance_etd_batch, settle_tail
 from vivgym.physics.slow_integrator import advance_wake_frame
 from vivgym.physics.slowflow import SLOW_HEAD, branch_frequency, slow_vector_from_rom
 
 __all__ = [
+    "NOT_FINITE",
+    "NO_MODE",
     "OK",
-    "SETUP_SIZE",
+    "UNDERFLOW",
     "absorber_settings",
+    "action_fault",
+    "actuate",
     "chunk_size",
     "configure",
     "measured_frequencies",
     "move_settings",
     "observe_sensors",
+    "prepare",
     "put_histories",
+    "readings",
     "score",
-    "settings_step",
+    "sensor_amplitude",
+    "sensor_amplitudes",
     "slow_decision",
     "slow_decision_parallel",
+    "slow_measure",
     "slow_settle",
     "slow_settle_parallel",
     "track_frequencies",
+    "wind_due",
 ]
-
-OK, UNDERFLOW, NOT_FINITE, NO_MODE = 0, 1, 2, 3
-"""Status codes of a copy after a kernel call."""
-
-# setup vector layout
-(S_RATE, S_INCREMENT, S_DELTA, S_CMIN, S_CMAX, S_SHARED, S_STRUCTURAL, S_STALL, S_LIFT,
- S_LIFT_SCALES, S_OMEGA_REF, S_T, S_RTOL, S_ATOL, S_BRANCH, S_SENSOR_GAIN, S_AREF, S_LIMIT,
- S_FRANGE, S_NOISE, S_W_AMPLITUDE, S_W_EFFORT, S_ETD, S_STEP_PHASE) = range(24)
-SETUP_SIZE = 24
 
 
 @numba.njit(cache=True, inline="always")
@@ -121,12 +183,12 @@ def _flow(params: NDArray, base: NDArray, k: NDArray, c: NDArray, omega_s: float
     damping, lift = _flow_terms(omega_s, u, setup)
     for j in range(params.shape[1]):
         params[i, j] = base[j]
-    params[i, 1] = damping
-    params[i, 4] = lift
-    params[i, 5] = omega_s
+    params[i, P_DAMPING] = damping
+    params[i, P_LIFT] = lift
+    params[i, P_OMEGA_S] = omega_s
     for p in range(k.shape[1]):
-        params[i, HEAD + 5 * p + 2] = k[i, p]
-        params[i, HEAD + 5 * p + 4] = c[i, p]
+        params[i, HEAD + ABSORBER_STRIDE * p + A_K] = k[i, p]
+        params[i, HEAD + ABSORBER_STRIDE * p + A_C] = c[i, p]
 
 
 @numba.njit(cache=True, inline="always")
@@ -136,13 +198,27 @@ def _measured(wind: float, noise: float, setup: NDArray) -> float:
     return wind * (1.0 + setup[S_NOISE] * noise)
 
 
+@numba.njit(cache=True, inline="always")
+def sensor_amplitude(gain: float, re: float, im: float) -> float:
+    """Sensor amplitude ``|Y'(ξ_s)| a = gain · 2|Ã|`` of the slow-flow cable amplitude
+    ``Ã = re + i im`` (``a = 2|Ã|``, ``gain = |Y'(ξ_s)|``): the one formula of every slow-flow
+    reading (decisions, warm-ups, ``amplitude_scale: auto``, the oracle's candidates)."""
+    return gain * 2.0 * math.hypot(re, im)
+
+
 @numba.njit(cache=True)
-def measured_frequencies(wind: NDArray, noise: NDArray, steps: NDArray, setup: NDArray,
-                         out: NDArray) -> None:
+def sensor_amplitudes(gain: float, re: NDArray, im: NDArray, out: NDArray) -> None:
+    """:func:`sensor_amplitude` of each entry of ``re``, ``im`` into ``out``."""
+    for j in range(out.shape[0]):
+        out[j] = sensor_amplitude(gain, re[j], im[j])
+
+
+@numba.njit(cache=True)
+def measured_frequencies(tables: Tables, plant: Plant, setup: NDArray, out: NDArray) -> None:
     """``ω_meas/ω_ref`` of every copy (what the frequency sensor reads) into ``out``."""
     for i in range(out.shape[0]):
-        n = steps[i]
-        out[i] = _measured(wind[n, i], noise[n, i], setup)
+        n = plant.steps[i]
+        out[i] = _measured(tables.wind[n, i], tables.noise[n, i], setup)
 
 
 @numba.njit(cache=True, inline="always")
@@ -169,16 +245,16 @@ def _reward_terms(amplitude: float, effort: float, ok: bool, setup: NDArray
 
 
 @numba.njit(cache=True, inline="always")
-def _score(amplitude: NDArray, change: NDArray, status: NDArray, terms: NDArray,
-           reward: NDArray, terminated: NDArray, setup: NDArray, i: int) -> None:
-    """Reward terms, reward and termination of copy ``i``."""
+def _score_arrays(amplitude: NDArray, change: NDArray, status: NDArray, terms: NDArray,
+                  reward: NDArray, terminated: NDArray, setup: NDArray, i: int) -> None:
+    """Reward terms, reward and termination of copy ``i`` (arrays)."""
     effort = 0.0
     for j in range(change.shape[1]):
         effort += change[i, j] * change[i, j]
     term_a, term_e, over = _reward_terms(amplitude[i], effort / change.shape[1],
                                          status[i] == OK, setup)
-    terms[i, 0] = term_a
-    terms[i, 1] = term_e
+    terms[i, TERM_AMPLITUDE] = term_a
+    terms[i, TERM_EFFORT] = term_e
     reward[i] = term_a + term_e
     terminated[i] = over
 
@@ -234,10 +310,46 @@ def _integrate_slow(z: NDArray, h: NDArray, slow_k: NDArray, status: NDArray, du
             h[i] = h_next
 
 
+# --- the phases of a decision, per copy ---------------------------------------------------------
+
+
 @numba.njit(cache=True, inline="always")
-def _settle_rows(z: NDArray, h: NDArray, params: NDArray, omega_y: NDArray, rows: NDArray,
-                 duration: float, status: NDArray, setup: NDArray) -> None:
-    """Warm-up of copies ``rows``, gathered into local arrays and written back."""
+def _actuate(plant: Plant, action: NDArray, setup: NDArray, i: int) -> None:
+    """Phase 1: the actuator moves copy ``i``'s settings by its action (``plant.change``)."""
+    _move(plant.settings, action, plant.change, setup, i)
+
+
+@numba.njit(cache=True, inline="always")
+def _configure(plant: Plant, design: Design, tables: Tables, setup: NDArray, i: int) -> None:
+    """Phase 2: copy ``i``'s absorbers (``k_p``, ``c_p``) from its settings and its flow from
+    the wind of its current decision (``ω̄_s = u ω_ref``), into its ROM parameters."""
+    _absorbers(plant.settings, design.k_nominal, design.c_unit, plant.k, plant.c, setup, i)
+    u = tables.wind[plant.steps[i], i]
+    plant.omega_s[i] = u * setup[S_OMEGA_REF]
+    _flow(plant.params, design.base, plant.k, plant.c, plant.omega_s[i], u, setup, i)
+
+
+@numba.njit(cache=True, inline="always")
+def _measure(slow: SlowState, outputs: Outputs, setup: NDArray, i: int) -> None:
+    """Phase 4 (slow flow): copy ``i``'s sensor amplitude from its slow state."""
+    outputs.amplitude[i] = sensor_amplitude(setup[S_SENSOR_GAIN], slow.z[i, 0], slow.z[i, 1])
+
+
+@numba.njit(cache=True, inline="always")
+def _score(plant: Plant, outputs: Outputs, setup: NDArray, i: int) -> None:
+    """Phase 5: copy ``i``'s reward terms, reward and termination."""
+    _score_arrays(outputs.amplitude, plant.change, plant.status, outputs.terms, outputs.reward,
+                  outputs.terminated, setup, i)
+
+
+@numba.njit(cache=True)
+def _settle_rows(plant: Plant, slow: SlowState, rows: NDArray, duration: float,
+                 setup: NDArray) -> None:
+    """Structural frequency, slow-flow coefficients and integration over ``duration`` of
+    copies ``rows`` (warm-ups, planning), gathered into local arrays and written back.
+
+    Not inlined: numba's parallel loops lose writes made through a named tuple's fields in
+    code inlined into their body (numba 0.68), so the parallel kernels call their tasks."""
     count = rows.shape[0]
     slow_k = np.empty((count, SLOW_HEAD))
     y = np.empty((count, 3))
@@ -245,16 +357,36 @@ def _settle_rows(z: NDArray, h: NDArray, params: NDArray, omega_y: NDArray, rows
     st = np.empty(count, dtype=np.int64)
     for m in range(count):
         i = rows[m]
-        _slow_coefficients(params, omega_y, status, setup, slow_k[m], i)
-        st[m] = status[i]
-        y[m] = z[i]
-        hh[m] = h[i]
+        _slow_coefficients(plant.params, plant.omega_y, plant.status, setup, slow_k[m], i)
+        st[m] = plant.status[i]
+        y[m] = slow.z[i]
+        hh[m] = slow.h[i]
     _integrate_slow(y, hh, slow_k, st, duration, setup)
     for m in range(count):
         i = rows[m]
-        z[i] = y[m]
-        h[i] = hh[m]
-        status[i] = st[m]
+        slow.z[i] = y[m]
+        slow.h[i] = hh[m]
+        plant.status[i] = st[m]
+
+
+@numba.njit(cache=True)
+def _slow_decisions(plant: Plant, design: Design, tables: Tables, slow: SlowState,
+                    outputs: Outputs, action: NDArray, setup: NDArray, lo: int,
+                    hi: int) -> None:
+    """A decision of copies ``lo … hi−1``, the five phases fused: actuate, configure (and the
+    slow-flow coefficients), integrate over ``T`` side by side, measure, score (a task of
+    :func:`slow_decision_parallel`; not inlined, see :func:`_settle_rows`)."""
+    slow_k = np.empty((hi - lo, SLOW_HEAD))
+    for i in range(lo, hi):
+        _actuate(plant, action, setup, i)
+        _configure(plant, design, tables, setup, i)
+        _slow_coefficients(plant.params, plant.omega_y, plant.status, setup, slow_k[i - lo], i)
+    _integrate_slow(slow.z[lo:hi], slow.h[lo:hi], slow_k, plant.status[lo:hi], setup[S_T],
+                    setup)
+    for i in range(lo, hi):
+        _measure(slow, outputs, setup, i)
+        plant.steps[i] += 1
+        _score(plant, outputs, setup, i)
 
 
 # --- batch entry points ------------------------------------------------------------------------
@@ -273,15 +405,6 @@ def chunk_size(count: int) -> int:
 
 
 @numba.njit(cache=True)
-def settings_step(settings: NDArray, action: NDArray, change: NDArray, k_nominal: NDArray,
-                  c_unit: NDArray, k: NDArray, c: NDArray, setup: NDArray) -> None:
-    """Move every copy's settings by its action and recompute ``k``, ``c``."""
-    for i in range(settings.shape[0]):
-        _move(settings, action, change, setup, i)
-        _absorbers(settings, k_nominal, c_unit, k, c, setup, i)
-
-
-@numba.njit(cache=True)
 def absorber_settings(settings: NDArray, k_nominal: NDArray, c_unit: NDArray, k: NDArray,
                       c: NDArray, setup: NDArray) -> None:
     """``k``, ``c`` (shape ``(B, n)``) of settings (shape ``(B, m)``)."""
@@ -291,125 +414,110 @@ def absorber_settings(settings: NDArray, k_nominal: NDArray, c_unit: NDArray, k:
 
 @numba.njit(cache=True)
 def move_settings(settings: NDArray, action: NDArray, change: NDArray, setup: NDArray) -> None:
-    """The actuator's rate-limited move of every copy's settings, in place."""
+    """The actuator's rate-limited move of every row of ``settings``, in place."""
     for i in range(settings.shape[0]):
         _move(settings, action, change, setup, i)
 
 
 @numba.njit(cache=True)
-def configure(params: NDArray, base: NDArray, settings: NDArray, k_nominal: NDArray,
-              c_unit: NDArray, k: NDArray, c: NDArray, wind: NDArray, steps: NDArray,
-              omega_s: NDArray, rows: NDArray, setup: NDArray) -> None:
-    """Absorbers and flow of copies ``rows`` from their settings and current wind."""
-    for i in rows:
-        _absorbers(settings, k_nominal, c_unit, k, c, setup, i)
-        u = wind[steps[i], i]
-        omega_s[i] = u * setup[S_OMEGA_REF]
-        _flow(params, base, k, c, omega_s[i], u, setup, i)
+def actuate(plant: Plant, action: NDArray, setup: NDArray) -> None:
+    """Phase 1 of every copy: the actuator's move of the settings by ``action`` ``(B, m)``."""
+    for i in range(plant.settings.shape[0]):
+        _actuate(plant, action, setup, i)
 
 
 @numba.njit(cache=True)
-def observe_sensors(amplitude: NDArray, settings: NDArray, wind: NDArray, noise: NDArray,
-                    steps: NDArray, obs: NDArray, setup: NDArray) -> None:
+def configure(plant: Plant, design: Design, tables: Tables, rows: NDArray,
+              setup: NDArray) -> None:
+    """Phase 2 of copies ``rows``: absorbers and flow from their settings and current wind."""
+    for i in rows:
+        _configure(plant, design, tables, setup, i)
+
+
+@numba.njit(cache=True)
+def prepare(plant: Plant, design: Design, tables: Tables, action: NDArray,
+            setup: NDArray) -> None:
+    """Phases 1 and 2 of every copy (the ROM's decision before its integration)."""
+    for i in range(plant.settings.shape[0]):
+        _actuate(plant, action, setup, i)
+        _configure(plant, design, tables, setup, i)
+
+
+@numba.njit(cache=True)
+def slow_measure(slow: SlowState, outputs: Outputs, rows: NDArray, setup: NDArray) -> None:
+    """Phase 4 of copies ``rows`` on their slow state (after a warm-up)."""
+    for i in rows:
+        _measure(slow, outputs, setup, i)
+
+
+@numba.njit(cache=True)
+def observe_sensors(plant: Plant, outputs: Outputs, tables: Tables, obs: NDArray,
+                    setup: NDArray) -> None:
     """Sensor observations of every copy into ``obs`` (its first ``2 + m`` columns): the
     readings, then the settings."""
-    for i in range(amplitude.shape[0]):
-        n = steps[i]
-        relative, frequency = _sensor_readings(amplitude[i], wind[n, i], noise[n, i], setup)
+    for i in range(outputs.amplitude.shape[0]):
+        n = plant.steps[i]
+        relative, frequency = _sensor_readings(outputs.amplitude[i], tables.wind[n, i],
+                                               tables.noise[n, i], setup)
         obs[i, 0] = relative
         obs[i, 1] = frequency
-        for j in range(settings.shape[1]):
-            obs[i, 2 + j] = settings[i, j]
+        for j in range(plant.settings.shape[1]):
+            obs[i, 2 + j] = plant.settings[i, j]
 
 
 @numba.njit(cache=True)
-def score(amplitude: NDArray, change: NDArray, status: NDArray, terms: NDArray,
-          reward: NDArray, terminated: NDArray, setup: NDArray) -> None:
-    """Reward terms, rewards and terminations of every copy."""
-    for i in range(amplitude.shape[0]):
-        _score(amplitude, change, status, terms, reward, terminated, setup, i)
+def score(plant: Plant, outputs: Outputs, setup: NDArray) -> None:
+    """Phase 5 of every copy: reward terms, rewards and terminations."""
+    for i in range(outputs.amplitude.shape[0]):
+        _score(plant, outputs, setup, i)
 
 
 @numba.njit(cache=True)
-def slow_settle(z: NDArray, h: NDArray, params: NDArray, omega_y: NDArray, rows: NDArray,
-                duration: float, status: NDArray, setup: NDArray) -> None:
-    """Advance the slow state of copies ``rows`` by ``duration`` (warm-up)."""
-    _settle_rows(z, h, params, omega_y, rows, duration, status, setup)
+def slow_settle(plant: Plant, slow: SlowState, rows: NDArray, duration: float,
+                setup: NDArray) -> None:
+    """Advance the slow state of copies ``rows`` by ``duration`` at their current parameters
+    (warm-up, planning)."""
+    _settle_rows(plant, slow, rows, duration, setup)
 
 
 @numba.njit(cache=True, parallel=True)
-def slow_settle_parallel(z: NDArray, h: NDArray, params: NDArray, omega_y: NDArray,
-                         rows: NDArray, duration: float, status: NDArray, setup: NDArray,
-                         size: int) -> None:
+def slow_settle_parallel(plant: Plant, slow: SlowState, rows: NDArray, duration: float,
+                         setup: NDArray, size: int) -> None:
     """:func:`slow_settle` with the copies spread over threads, ``size`` per task
     (:func:`chunk_size`)."""
     count = rows.shape[0]
     for task in numba.prange((count + size - 1) // size):
         lo = task * size
-        _settle_rows(z, h, params, omega_y, rows[lo:min(count, lo + size)], duration,
-                     status, setup)
+        _settle_rows(plant, slow, rows[lo:min(count, lo + size)], duration, setup)
 
 
 @numba.njit(cache=True)
-def track_frequencies(params: NDArray, branch: int, omega_y: NDArray) -> None:
-    """Update each copy's structural frequency on ``branch`` in place (``nan`` if lost)."""
-    for i in range(params.shape[0]):
-        omega_y[i] = branch_frequency(params[i], branch, omega_y[i])
-
-
-@numba.njit(cache=True, inline="always")
-def _slow_decisions(settings: NDArray, action: NDArray, change: NDArray, k_nominal: NDArray,
-                    c_unit: NDArray, k: NDArray, c: NDArray, params: NDArray, base: NDArray,
-                    wind: NDArray, noise: NDArray, steps: NDArray, omega_s: NDArray,
-                    omega_y: NDArray, z: NDArray, h: NDArray, amplitude: NDArray,
-                    status: NDArray, terms: NDArray, reward: NDArray,
-                    terminated: NDArray, setup: NDArray, lo: int, hi: int) -> None:
-    """A decision of copies ``lo … hi−1``: actuator, absorbers, flow, integration over ``T``,
-    sensor amplitude, reward."""
-    slow_k = np.empty((hi - lo, SLOW_HEAD))
-    for i in range(lo, hi):
-        _move(settings, action, change, setup, i)
-        _absorbers(settings, k_nominal, c_unit, k, c, setup, i)
-        u = wind[steps[i], i]
-        omega_s[i] = u * setup[S_OMEGA_REF]
-        _flow(params, base, k, c, omega_s[i], u, setup, i)
-        _slow_coefficients(params, omega_y, status, setup, slow_k[i - lo], i)
-    _integrate_slow(z[lo:hi], h[lo:hi], slow_k, status[lo:hi], setup[S_T], setup)
-    for i in range(lo, hi):
-        amplitude[i] = setup[S_SENSOR_GAIN] * 2.0 * math.hypot(z[i, 0], z[i, 1])
-        steps[i] += 1
-        _score(amplitude, change, status, terms, reward, terminated, setup, i)
+def track_frequencies(plant: Plant, rows: NDArray, setup: NDArray) -> None:
+    """Update the structural frequency of copies ``rows`` on the followed branch in place
+    (``nan`` if lost)."""
+    branch = int(setup[S_BRANCH])
+    for i in rows:
+        plant.omega_y[i] = branch_frequency(plant.params[i], branch, plant.omega_y[i])
 
 
 @numba.njit(cache=True)
-def slow_decision(settings: NDArray, action: NDArray, change: NDArray, k_nominal: NDArray,
-                  c_unit: NDArray, k: NDArray, c: NDArray, params: NDArray, base: NDArray,
-                  wind: NDArray, noise: NDArray, steps: NDArray, omega_s: NDArray,
-                  omega_y: NDArray, z: NDArray, h: NDArray, amplitude: NDArray,
-                  status: NDArray, terms: NDArray, reward: NDArray,
-                  terminated: NDArray, setup: NDArray) -> None:
+def slow_decision(plant: Plant, design: Design, tables: Tables, slow: SlowState,
+                  outputs: Outputs, action: NDArray, setup: NDArray) -> None:
     """One whole decision of every copy on the slow flow (serial)."""
-    _slow_decisions(settings, action, change, k_nominal, c_unit, k, c, params, base, wind,
-                    noise, steps, omega_s, omega_y, z, h, amplitude, status, terms, reward,
-                    terminated, setup, 0, z.shape[0])
+    _slow_decisions(plant, design, tables, slow, outputs, action, setup, 0, slow.z.shape[0])
 
 
 @numba.njit(cache=True, parallel=True)
-def slow_decision_parallel(settings: NDArray, action: NDArray, change: NDArray,
-                           k_nominal: NDArray, c_unit: NDArray, k: NDArray, c: NDArray,
-                           params: NDArray, base: NDArray, wind: NDArray, noise: NDArray,
-                           steps: NDArray, omega_s: NDArray, omega_y: NDArray, z: NDArray,
-                           h: NDArray, amplitude: NDArray, status: NDArray,
-                           terms: NDArray, reward: NDArray, terminated: NDArray,
-                           setup: NDArray, size: int) -> None:
+def slow_decision_parallel(plant: Plant, design: Design, tables: Tables, slow: SlowState,
+                           outputs: Outputs, action: NDArray, setup: NDArray,
+                           size: int) -> None:
     """:func:`slow_decision` with the copies spread over threads, ``size`` per task
     (:func:`chunk_size`)."""
-    batch = z.shape[0]
+    batch = slow.z.shape[0]
     for task in numba.prange((batch + size - 1) // size):
         lo = task * size
-        _slow_decisions(settings, action, change, k_nominal, c_unit, k, c, params, base,
-                        wind, noise, steps, omega_s, omega_y, z, h, amplitude, status, terms,
-                        reward, terminated, setup, lo, min(batch, lo + size))
+        _slow_decisions(plant, design, tables, slow, outputs, action, setup, lo,
+                        min(batch, lo + size))
 
 
 @numba.njit(cache=True)
@@ -427,15 +535,15 @@ def action_fault(action: NDArray) -> int:
 
 
 @numba.njit(cache=True)
-def readings(amplitude: NDArray, omega_s: NDArray, omega_y: NDArray, terms: NDArray,
-             status: NDArray, i: int, out: NDArray) -> None:
-    """Copy ``i``'s ``(A, ω̄_s, ω_y, amplitude term, effort term, status)`` into ``out``."""
-    out[0] = amplitude[i]
-    out[1] = omega_s[i]
-    out[2] = omega_y[i]
-    out[3] = terms[i, 0]
-    out[4] = terms[i, 1]
-    out[5] = status[i]
+def readings(plant: Plant, outputs: Outputs, i: int, out: NDArray) -> None:
+    """Copy ``i``'s ``(A, ω̄_s, ω_y, amplitude term, effort term, status)`` into ``out``
+    (a single environment's ``info`` in one call)."""
+    out[0] = outputs.amplitude[i]
+    out[1] = plant.omega_s[i]
+    out[2] = plant.omega_y[i]
+    out[3] = outputs.terms[i, TERM_AMPLITUDE]
+    out[4] = outputs.terms[i, TERM_EFFORT]
+    out[5] = plant.status[i]
 
 
 @numba.njit(cache=True)

@@ -52,6 +52,7 @@ class Renderer:
     def draw(self, i: int, history: list[float]) -> NDArray[np.uint8]:
         """Draw the current state of copy ``i`` with the amplitude history (``A/a_ref``)."""
         e = self.engine
+        info = e.info(int(i))
         ax = self.cable_axes
         ax.clear()
         y, v = e.cable_snapshot(i)
@@ -69,7 +70,7 @@ class Renderer:
         ax.plot(self.positions, at, "o", color="tab:red", ms=4, label="absorbers")
         sensor = e.config.sensor.position
         ax.axvline(sensor, color="tab:green", lw=0.8, ls=":", label="sensor")
-        u = e.omega_s[i] / e.omega_ref
+        u = info["wind_speed"]
         for h in (-1.2, 0.0, 1.2):
             ax.annotate("", xy=(0.04 + 0.05 * u, h), xytext=(0.0, h),
                         arrowprops={"arrowstyle": "->", "color": "tab:gray"})
@@ -78,9 +79,9 @@ class Renderer:
         ax.set_xlim(0.0, 1.0)
         ax.set_xlabel("ξ (position along the span)")
         ax.set_ylabel("w / w_ref")
-        ax.set_title(f"step {int(e.steps[i])}   wind u = {u:.4f}   "
-                     f"σ = {float(e.detuning()[i]):.0f}   "
-                     f"k/k_nom = {np.round(e.k[i] / e.mapping.k_nominal, 3).tolist()}",
+        ax.set_title(f"step {int(e.decisions()[i])}   wind u = {u:.4f}   "
+                     f"σ = {info['detuning']:.0f}   "
+                     f"k/k_nom = {np.round(info['stiffness'] / e.mapping.k_nominal, 3).tolist()}",
                      fontsize=8)
         ax.legend(loc="upper right", fontsize=6, ncol=4)
         strip = self.strip_axes

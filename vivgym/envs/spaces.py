@@ -27,16 +27,18 @@ the amplitude term at the limit, ``−w_amplitude · amplitude_limit``: never Na
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 from gymnasium import spaces
 from numpy.typing import NDArray
 
-from vivgym.envs import kernels
-from vivgym.envs.engine import Engine
+from vivgym.envs.layout import WAKE_OBSERVATION_MAX
 
-__all__ = ["observation_space", "observe", "rewards"]
+if TYPE_CHECKING:
+    from vivgym.envs.engine import Engine
 
-WAKE_OBSERVATION_MAX = 10.0
+__all__ = ["WAKE_OBSERVATION_MAX", "observation_space", "observe", "rewards"]
 
 
 def observation_space(engine: Engine) -> spaces.Box:
@@ -53,27 +55,15 @@ def observation_space(engine: Engine) -> spaces.Box:
 
 
 def observe(engine: Engine) -> NDArray[np.float32]:
-    """Observations of every copy, shape ``(B, obs_dim)`` (layout in the module docstring)."""
-    cfg = engine.config
-    m = engine.mapping.action_size
-    full = cfg.observation == "full"
-    obs = np.empty((engine.batch, 2 + m + (4 if full else 0)), dtype=np.float32)
-    kernels.observe_sensors(engine.amplitude, engine.settings, engine.wind, engine.noise,
-                            engine.steps, obs, engine.setup)
-    if full:
-        _, q, gamma = engine.slow_state()
-        detuning = (engine.omega_s - engine.omega_y) / (2.0 * engine.omega_ref
-                                                         * cfg.sensor.frequency_range)
-        obs[:, 2 + m] = np.clip(q / engine.free_wake, 0.0, WAKE_OBSERVATION_MAX)
-        obs[:, 3 + m] = np.cos(gamma)
-        obs[:, 4 + m] = np.sin(gamma)
-        obs[:, 5 + m] = np.clip(np.nan_to_num(detuning), -1.0, 1.0)
-    return obs
+    """Observations of every copy, shape ``(B, obs_dim)`` (layout in the module docstring;
+    :meth:`~vivgym.envs.engine.Engine.observation`)."""
+    return engine.observation()
 
 
 def rewards(engine: Engine) -> tuple[dict[str, NDArray], NDArray, NDArray]:
     """Reward terms, rewards and terminations of every copy after a step (computed by
-    :func:`vivgym.envs.kernels.score`).
+    the kernels' score phase, :func:`vivgym.envs.kernels.score`;
+    :meth:`~vivgym.envs.engine.Engine.rewards`).
 
     Returns
     -------
@@ -83,5 +73,4 @@ def rewards(engine: Engine) -> tuple[dict[str, NDArray], NDArray, NDArray]:
     terminated : ndarray of bool, shape (B,)
         The amplitude exceeded ``amplitude_limit · a_ref``, or the integration failed.
     """
-    terms = {"amplitude": engine.terms[:, 0].copy(), "effort": engine.terms[:, 1].copy()}
-    return terms, engine.reward.copy(), engine.terminated.copy()
+    return engine.rewards()

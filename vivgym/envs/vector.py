@@ -90,13 +90,13 @@ class _ConductorVectorEnv(VectorEnv):
         resetting = np.flatnonzero(self._done)
         if len(resetting):
             a = a.copy()
-            a[resetting] = self.engine.settings[resetting]  # ignored: these copies reset
+            a[resetting] = self.engine.settings_of(resetting)  # ignored: these copies reset
         self.engine.step(a, self._rngs, ~self._done)
         terms, reward, terminated = rewards(self.engine)
         limit = self.config.episode_steps
         if self.max_episode_steps is not None:
             limit = min(limit, self.max_episode_steps)
-        truncated = self.engine.steps >= limit
+        truncated = self.engine.decisions() >= limit
         if len(resetting):
             self.engine.reset(resetting, self._rngs)
             reward[resetting] = 0.0
@@ -108,17 +108,10 @@ class _ConductorVectorEnv(VectorEnv):
         return observe(self.engine), reward, terminated, truncated, self._info(terms)
 
     def _info(self, terms: dict[str, NDArray] | None) -> dict[str, Any]:
-        e = self.engine
+        """The engine's ``info`` of every copy (:meth:`~vivgym.envs.engine.Engine.info`) with
+        Gymnasium's ``_key`` masks; ``terms``: this step's reward terms."""
         every = np.ones(self.num_envs, dtype=bool)
-        info: dict[str, Any] = {
-            "amplitude": e.amplitude.copy(),
-            "wind_speed": e.omega_s / e.omega_ref,
-            "shedding_frequency": e.omega_s.copy(),
-            "structure_frequency": e.omega_y.copy(),
-            "detuning": e.detuning(),
-            "stiffness": e.k.copy(),
-            "damping": e.c.copy(),
-        }
+        info = self.engine.info()
         if terms is not None:
             info["reward_terms"] = {**terms, **{f"_{k}": every for k in terms}}
         info.update({f"_{k}": every for k in list(info)})
@@ -132,7 +125,9 @@ _VECTOR_DOC = """{kind} of ``num_envs`` copies of :class:`{single}` in one batch
     after ``max_episode_steps`` if that is shorter (the registration passes its value).
     Seeding and autoreset: :mod:`vivgym.envs.vector`. ``info`` holds arrays
     (with Gymnasium's ``_key`` masks): ``amplitude``, ``wind_speed``, ``shedding_frequency``,
-    ``structure_frequency``, ``detuning``, ``stiffness``, ``damping``, ``reward_terms``.
+    ``structure_frequency``, ``detuning``, ``stiffness``, ``damping``, ``failure`` (strings,
+    ``""`` where the integration did not fail), ``reward_terms``: the single environment's
+    keys (:meth:`vivgym.envs.engine.Engine.info`).
     """
 
 
