@@ -14,7 +14,7 @@ from numpy.typing import NDArray
 from vivgym.envs.actuation import check_actions
 from vivgym.envs.config import EnvConfig, load_env_config
 from vivgym.envs.engine import Engine, make_engine
-from vivgym.envs.spaces import observation_space, observe
+from vivgym.envs.spaces import observation_space
 
 __all__ = ["ConductorVIVEnv", "ConductorVIVSlowFlowEnv", "step_info"]
 
@@ -60,13 +60,13 @@ class _ConductorEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
             raise ValueError(f"options: none are supported, got {sorted(options)}")
         self._rng_list = [self.np_random]
         self.engine.reset(self._rows, self._rng_list)
-        info = self.engine.info(0)
+        obs, _, _, _, info = self.engine.report(0, terms=False)
         self._history.clear()
         self._history.append(info["amplitude"] / self.engine.amplitude_scale)
         self._needs_reset = False
         if self.render_mode == "human":
             self.render()
-        return observe(self.engine)[0], info
+        return obs, info
 
     def step(self, action: NDArray[np.float32]
              ) -> tuple[NDArray[np.float32], float, bool, bool, dict[str, Any]]:
@@ -75,13 +75,11 @@ class _ConductorEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         a = check_actions(action, self._shape)
         engine = self.engine
         engine.step(a[None, :], self._rng_list)
-        info = engine.info(0, True)
+        obs, reward, terminated, decisions, info = engine.report(0)
         self._history.append(info["amplitude"] / engine.amplitude_scale)
         if self.render_mode == "human":
             self.render()
-        truncated = bool(engine.decisions()[0] >= self.config.episode_steps)
-        reward, terminated = engine.outcome(0)
-        return observe(engine)[0], reward, terminated, truncated, info
+        return obs, reward, terminated, decisions >= self.config.episode_steps, info
 
     def render(self) -> NDArray[np.uint8] | None:
         if self.render_mode is None:

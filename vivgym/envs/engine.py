@@ -129,6 +129,7 @@ class Engine:
         self.outputs = Outputs.empty(batch)
         self.tables = Tables.steady(cfg.episode_steps + 1, batch)
         self._all = np.arange(batch)
+        self._flatten()
         decision = decision_params(cfg, structural=self.structural_damping,
                                    stall_gain=self.stall_gain, lift_gain=self.lift_gain,
                                    omega_ref=self.omega_ref, branch=self.branch,
@@ -146,6 +147,12 @@ class Engine:
         self.decision = decision
         self._setup = decision.vector()
 
+    def _flatten(self) -> None:
+        """The named state as plain tuples of the same arrays, for the kernels (numba types
+        plain tuples in C, named ones in Python: :mod:`vivgym.envs.kernels`)."""
+        self._kp, self._kd, self._kt = tuple(self.plant), tuple(self.design), tuple(self.tables)
+        self._ks, self._ko = tuple(self.slow), tuple(self.outputs)
+
     def _nominal_plant(self, batch: int) -> Plant:
         m = self.mapping
         return Plant.nominal(batch, self.nominal_settings, m.k_nominal, m.c_nominal,
@@ -155,7 +162,8 @@ class Engine:
         """Steady sensor amplitude of the nominal system at the reference wind (slow flow)."""
         rows = np.zeros(1, dtype=np.int64)
         plant = self._nominal_plant(1)
-        kernels.configure(plant, self.design, Tables.steady(1, 1), rows, self._setup)
+        kernels.configure(tuple(plant), self._kd, tuple(Tables.steady(1, 1)), rows,
+                          self._setup)
         slow = SlowState.at_rest(1, self.free_wake)
         self._settle(plant, slow, rows, max(self.config.warmup_time, 20000.0))
         scale = kernels.sensor_amplitude(self.sensor_gain, slow.z[0, 0], slow.z[0, 1])
@@ -170,15 +178,16 @@ class Engine:
         slow.z[rows] = 0.0
         slow.z[rows, 2] = 0.5 * self.free_wake
         slow.h[rows] = 1.0
+        kp, ks = tuple(plant), tuple(slow)
         if duration > 0.0:
             if self.parallel:
-                kernels.slow_settle_parallel(plant, slow, rows, duration, self._setup,
+                kernels.slow_settle_parallel(kp, ks, rows, duration, self._setup,
                                              kernels.chunk_size(len(rows)))
             else:
-                kernels.slow_settle(plant, slow, rows, duration, self._setup)
+                kernels.slow_settle(kp, ks, rows, duration, self._setup)
         else:
             plant.status[rows] = OK
-            kernels.track_frequencies(plant, rows, self._setup)
+            kernels.track_frequencies(kp, rows, self._setup)
 
     def _extend_wind(self, i: int, rng: np.random.Generator) -> None:
         """Continue copy ``i``'s wind (and noise) by another episode length."""
@@ -190,6 +199,7 @@ class Engine:
             grow = ((0, n), (0, 0))
             t = self.tables = t._replace(wind=np.pad(t.wind, grow, constant_values=1.0),
                                          noise=np.pad(t.noise, grow))
+            self._flatten()
         times = cfg.decision_interval * np.arange(start - 1, start + n)
         last = math.log(t.wind[start - 1, i] / cfg.wind.speed)
         t.wind[start:start + n, i] = sample_wind(cfg.wind, times, rng, initial=last)[1:]
@@ -216,7 +226,7 @@ class Engine:
         p.steps[rows] = 0
         p.settings[rows] = self.nominal_settings
         p.change[rows] = 0.0
-        kernels.configure(p, self.design, t, rows, self._setup)
+        kernels.configure(self._kp, self._kd, self._kt, rows, self._setup)
         p.omega_y[rows] = self.omega_nominal
         self._warm_start(rows)
 
@@ -242,21 +252,27 @@ class Engine:
     def observation(self) -> NDArray[np.float32]:
         """Observations of every copy, shape ``(B, obs_dim)`` (layout:
         :mod:`vivgym.envs.spaces`)."""
-        cfg = self.config
+        obs = np.empty((self.batch, self._obs_size()), dtype=np.float32)
+        kernels.observe_sensors(self._kp, self._ko, self._kt, obs, self._setup)
+        if self.config.observation == "full":
+            self._observe_slow(obs, slice(None))
+        return obs
+
+    def _obs_size(self) -> int:
+        return 2 + self.mapping.action_size + (4 if self.config.observation == "full" else 0)
+
+    def _observe_slow(self, obs: NDArray, rows: slice | NDArray) -> None:
+        """The ``full`` observation's slow-state columns of copies ``rows`` into ``obs``."""
         p = self.plant
         m = self.mapping.action_size
-        full = cfg.observation == "full"
-        obs = np.empty((self.batch, 2 + m + (4 if full else 0)), dtype=np.float32)
-        kernels.observe_sensors(p, self.outputs, self.tables, obs, self._setup)
-        if full:
-            _, q, gamma = self.slow_state()
-            detuning = (p.omega_s - p.omega_y) / (2.0 * self.omega_ref
-                                                  * cfg.sensor.frequency_range)
-            obs[:, 2 + m] = np.clip(q / self.free_wake, 0.0, WAKE_OBSERVATION_MAX)
-            obs[:, 3 + m] = np.cos(gamma)
-            obs[:, 4 + m] = np.sin(gamma)
-            obs[:, 5 + m] = np.clip(np.nan_to_num(detuning), -1.0, 1.0)
-        return obs
+        _, q, gamma = self.slow_state()
+        q, gamma = q[rows], gamma[rows]
+        detuning = (p.omega_s[rows] - p.omega_y[rows]) / (
+            2.0 * self.omega_ref * self.config.sensor.frequency_range)
+        obs[:, 2 + m] = np.clip(q / self.free_wake, 0.0, WAKE_OBSERVATION_MAX)
+        obs[:, 3 + m] = np.cos(gamma)
+        obs[:, 4 + m] = np.sin(gamma)
+        obs[:, 5 + m] = np.clip(np.nan_to_num(detuning), -1.0, 1.0)
 
     def rewards(self) -> tuple[dict[str, NDArray], NDArray, NDArray]:
         """Copies of every copy's reward terms (``amplitude``, ``effort``), rewards and
@@ -266,9 +282,22 @@ class Engine:
                  "effort": o.terms[:, TERM_EFFORT].copy()}
         return terms, o.reward.copy(), o.terminated.copy()
 
-    def outcome(self, i: int) -> tuple[float, bool]:
-        """``(reward, terminated)`` of copy ``i`` after a step."""
-        return self.outputs.reward[i].item(), bool(self.outputs.terminated[i])
+    def report(self, i: int, terms: bool = True
+               ) -> tuple[NDArray[np.float32], float, bool, int, dict[str, Any]]:
+        """What a single environment returns of copy ``i``: ``(observation, reward,
+        terminated, decisions, info)`` (:meth:`observation`, :meth:`rewards`,
+        :meth:`decisions`, :meth:`info`), read in one kernel call."""
+        obs = np.empty((1, self._obs_size()), dtype=np.float32)
+        values = np.empty(9)
+        kernels.report(self._kp, self._ko, self._kt, self._setup, i, obs, values)
+        if self.config.observation == "full":
+            self._observe_slow(obs, np.array([i]))
+        amplitude, omega_s, omega_y, term_a, term_e, status, reward, over, steps = \
+            values.tolist()
+        info = self._info(amplitude, omega_s, omega_y, self.plant.k[i].copy(),
+                          self.plant.c[i].copy(), FAILURES.get(int(status), ""),
+                          (term_a, term_e) if terms else None)
+        return obs[0], reward, over > 0.0, int(steps), info
 
     def info(self, rows: int | NDArray | None = None, terms: bool = False) -> dict[str, Any]:
         """The ``info`` of copy ``rows`` (an int: Python scalars, as a single environment
@@ -283,20 +312,25 @@ class Engine:
         """
         p, o = self.plant, self.outputs
         if isinstance(rows, (int, np.integer)):
-            values = np.empty(6)
-            kernels.readings(p, o, int(rows), values)
-            amplitude, omega_s, omega_y, term_a, term_e, status = values.tolist()
-            failure: Any = FAILURES.get(int(status), "")
-            k, c = p.k[rows].copy(), p.c[rows].copy()
-        else:
-            at = slice(None) if rows is None else np.asarray(rows, dtype=np.int64)
-            amplitude, omega_s, omega_y = o.amplitude[at], p.omega_s[at], p.omega_y[at]
-            term_a, term_e = o.terms[at, TERM_AMPLITUDE], o.terms[at, TERM_EFFORT]
-            failure = _FAILURE_TEXT[p.status[at]]
-            k, c = p.k[at], p.c[at]
-            if rows is None:
-                amplitude, omega_s, omega_y = amplitude.copy(), omega_s.copy(), omega_y.copy()
-                k, c = k.copy(), c.copy()
+            values = np.empty(9)
+            kernels.readings(self._kp, self._ko, int(rows), values)
+            amplitude, omega_s, omega_y, term_a, term_e, status = values.tolist()[:6]
+            return self._info(amplitude, omega_s, omega_y, p.k[rows].copy(), p.c[rows].copy(),
+                              FAILURES.get(int(status), ""),
+                              (term_a, term_e) if terms else None)
+        at = slice(None) if rows is None else np.asarray(rows, dtype=np.int64)
+        amplitude, omega_s, omega_y = o.amplitude[at], p.omega_s[at], p.omega_y[at]
+        k, c = p.k[at], p.c[at]
+        if rows is None:
+            amplitude, omega_s, omega_y = amplitude.copy(), omega_s.copy(), omega_y.copy()
+            k, c = k.copy(), c.copy()
+        return self._info(amplitude, omega_s, omega_y, k, c, _FAILURE_TEXT[p.status[at]],
+                          (o.terms[at, TERM_AMPLITUDE], o.terms[at, TERM_EFFORT]) if terms
+                          else None)
+
+    def _info(self, amplitude: Any, omega_s: Any, omega_y: Any, k: NDArray, c: NDArray,
+              failure: Any, terms: tuple[Any, Any] | None) -> dict[str, Any]:
+        """The ``info`` dict of readings (scalars of one copy, or arrays of several)."""
         info: dict[str, Any] = {
             "amplitude": amplitude,
             "wind_speed": omega_s / self.omega_ref,
@@ -307,8 +341,8 @@ class Engine:
             "damping": c,
             "failure": failure,
         }
-        if terms:
-            info["reward_terms"] = {"amplitude": term_a, "effort": term_e}
+        if terms is not None:
+            info["reward_terms"] = {"amplitude": terms[0], "effort": terms[1]}
         return info
 
     def settings_of(self, rows: int | NDArray) -> NDArray:
@@ -326,7 +360,7 @@ class Engine:
     def measured_frequency(self) -> NDArray:
         """Noisy reading of the shedding frequency of each copy's next interval."""
         out = np.empty(self.batch)
-        kernels.measured_frequencies(self.tables, self.plant, self._setup, out)
+        kernels.measured_frequencies(self._kt, self._kp, self._setup, out)
         return self.omega_ref * out
 
     def detuning(self) -> NDArray:
@@ -398,21 +432,23 @@ class PlanningBatch:
                                    engine.design.base, omega_y, engine.omega_ref)
         self.tables = Tables.steady(1, count, u)
         self.slow = SlowState(np.tile(z, (count, 1)), np.full(count, 1.0))
+        self._kp, self._kd = tuple(self.plant), tuple(self._design)
+        self._kt, self._ks = tuple(self.tables), tuple(self.slow)
 
     def move(self, targets: NDArray) -> None:
         """One decision towards ``targets`` ``(n, m)``: actuate, configure, integrate ``T``."""
-        kernels.actuate(self.plant, targets, self._setup)
-        kernels.configure(self.plant, self._design, self.tables, self.rows, self._setup)
-        kernels.slow_settle(self.plant, self.slow, self.rows, self.interval, self._setup)
+        kernels.actuate(self._kp, targets, self._setup)
+        kernels.configure(self._kp, self._kd, self._kt, self.rows, self._setup)
+        kernels.slow_settle(self._kp, self._ks, self.rows, self.interval, self._setup)
 
     def hold(self, settings: NDArray) -> None:
         """Put the candidates at ``settings`` ``(n, m)`` (configure, no integration)."""
         self.plant.settings[:] = settings
-        kernels.configure(self.plant, self._design, self.tables, self.rows, self._setup)
+        kernels.configure(self._kp, self._kd, self._kt, self.rows, self._setup)
 
     def settle(self, duration: float) -> None:
         """Integrate every candidate over ``duration`` at its current parameters."""
-        kernels.slow_settle(self.plant, self.slow, self.rows, duration, self._setup)
+        kernels.slow_settle(self._kp, self._ks, self.rows, duration, self._setup)
 
     def envelope(self) -> NDArray:
         """``|Ã|`` of each candidate (half its modal cable amplitude)."""
@@ -438,11 +474,10 @@ class SlowFlowEngine(Engine):
 
     def _warm_start(self, rows: NDArray) -> None:
         self._settle(self.plant, self.slow, rows, self.config.warmup_time)
-        kernels.slow_measure(self.slow, self.outputs, rows, self._setup)
+        kernels.slow_measure(self._ks, self._ko, rows, self._setup)
 
     def _decide(self, actions: NDArray) -> None:
-        state = (self.plant, self.design, self.tables, self.slow, self.outputs, actions,
-                 self._setup)
+        state = (self._kp, self._kd, self._kt, self._ks, self._ko, actions, self._setup)
         if self.parallel:
             kernels.slow_decision_parallel(*state, kernels.chunk_size(self.batch))
         else:
@@ -490,7 +525,7 @@ class RomEngine(Engine):
 
     def _decide(self, actions: NDArray) -> None:
         p, o = self.plant, self.outputs
-        kernels.prepare(p, self.design, self.tables, actions, self._setup)
+        kernels.prepare(self._kp, self._kd, self._kt, actions, self._setup)
         spp = self.steps_per_period
         T = self.config.decision_interval
         self.lawson.set_params(p.params, h=T / self.n_steps)
@@ -499,14 +534,14 @@ class RomEngine(Engine):
         # measure: the mean envelope sqrt(y² + (ẏ/ω̄_s)²) over the last shedding period
         envelope = np.sqrt(records[:, :, 0] ** 2
                            + (records[:, :, 1] / p.omega_s[:, None]) ** 2).mean(axis=1)
-        kernels.track_frequencies(p, self._all, self._setup)
+        kernels.track_frequencies(self._kp, self._all, self._setup)
         ok = np.all(np.isfinite(x), axis=1) & np.isfinite(envelope)
         p.status[:] = np.where(ok, OK, NOT_FINITE)
         p.status[~np.isfinite(p.omega_y)] = NO_MODE
         self.x = np.where(ok[:, None], x, self.x)
         o.amplitude[:] = np.where(ok, self.sensor_gain * envelope, o.amplitude)
         p.steps[:] += 1
-        kernels.score(p, o, self._setup)
+        kernels.score(self._kp, self._ko, self._setup)
 
     def slow_state(self) -> tuple[NDArray, NDArray, NDArray]:
         return amplitudes_polar(*complex_amplitudes(self.x, self.plant.omega_y,

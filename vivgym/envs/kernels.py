@@ -27,7 +27,11 @@ root (the structural frequency) can differ between them.
 Kernels take the engine's named state (:mod:`vivgym.envs.layout`: ``Plant``, ``Design``,
 ``Tables``, ``SlowState``, ``Outputs``, named tuples of arrays) and the scalars of
 :class:`~vivgym.envs.layout.DecisionParams` packed in one ``setup`` vector (indices ``S_*``,
-defined in :mod:`vivgym.envs.layout` only) to keep calls cheap.
+defined in :mod:`vivgym.envs.layout` only). Each entry point accepts the state as named or as
+plain tuples (``tuple(plant)``) and names it first (``Plant(*plant)``): numba's dispatcher types
+plain tuples of arrays in C but named tuples in Python, about 0.4 µs per array and call, which
+would cost a single environment a third of its speed; the engine therefore passes plain tuples
+of its named state (``Engine._flatten``).
 """
 
 from __future__ import annotations
@@ -105,6 +109,7 @@ __all__ = [
     "prepare",
     "put_histories",
     "readings",
+    "report",
     "score",
     "sensor_amplitude",
     "sensor_amplitudes",
@@ -216,6 +221,7 @@ def sensor_amplitudes(gain: float, re: NDArray, im: NDArray, out: NDArray) -> No
 @numba.njit(cache=True)
 def measured_frequencies(tables: Tables, plant: Plant, setup: NDArray, out: NDArray) -> None:
     """``ω_meas/ω_ref`` of every copy (what the frequency sensor reads) into ``out``."""
+    tables, plant = Tables(*tables), Plant(*plant)
     for i in range(out.shape[0]):
         n = plant.steps[i]
         out[i] = _measured(tables.wind[n, i], tables.noise[n, i], setup)
@@ -342,14 +348,11 @@ def _score(plant: Plant, outputs: Outputs, setup: NDArray, i: int) -> None:
                   outputs.terminated, setup, i)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _settle_rows(plant: Plant, slow: SlowState, rows: NDArray, duration: float,
                  setup: NDArray) -> None:
     """Structural frequency, slow-flow coefficients and integration over ``duration`` of
-    copies ``rows`` (warm-ups, planning), gathered into local arrays and written back.
-
-    Not inlined: numba's parallel loops lose writes made through a named tuple's fields in
-    code inlined into their body (numba 0.68), so the parallel kernels call their tasks."""
+    copies ``rows`` (warm-ups, planning), gathered into local arrays and written back."""
     count = rows.shape[0]
     slow_k = np.empty((count, SLOW_HEAD))
     y = np.empty((count, 3))
@@ -369,13 +372,12 @@ def _settle_rows(plant: Plant, slow: SlowState, rows: NDArray, duration: float,
         plant.status[i] = st[m]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _slow_decisions(plant: Plant, design: Design, tables: Tables, slow: SlowState,
                     outputs: Outputs, action: NDArray, setup: NDArray, lo: int,
                     hi: int) -> None:
     """A decision of copies ``lo … hi−1``, the five phases fused: actuate, configure (and the
-    slow-flow coefficients), integrate over ``T`` side by side, measure, score (a task of
-    :func:`slow_decision_parallel`; not inlined, see :func:`_settle_rows`)."""
+    slow-flow coefficients), integrate over ``T`` side by side, measure, score."""
     slow_k = np.empty((hi - lo, SLOW_HEAD))
     for i in range(lo, hi):
         _actuate(plant, action, setup, i)
@@ -387,6 +389,24 @@ def _slow_decisions(plant: Plant, design: Design, tables: Tables, slow: SlowStat
         _measure(slow, outputs, setup, i)
         plant.steps[i] += 1
         _score(plant, outputs, setup, i)
+
+
+@numba.njit(cache=True)
+def _settle_task(plant: Plant, slow: SlowState, rows: NDArray, duration: float,
+                 setup: NDArray) -> None:
+    """:func:`_settle_rows` as a task of :func:`slow_settle_parallel` (see
+    :func:`_decision_task`)."""
+    _settle_rows(plant, slow, rows, duration, setup)
+
+
+@numba.njit(cache=True)
+def _decision_task(plant: Plant, design: Design, tables: Tables, slow: SlowState,
+                   outputs: Outputs, action: NDArray, setup: NDArray, lo: int,
+                   hi: int) -> None:
+    """:func:`_slow_decisions` as a task of :func:`slow_decision_parallel`: a called, not
+    inlined, function, as numba's parallel loops lose writes made through a named tuple's
+    fields in code inlined into their body (numba 0.68)."""
+    _slow_decisions(plant, design, tables, slow, outputs, action, setup, lo, hi)
 
 
 # --- batch entry points ------------------------------------------------------------------------
@@ -422,6 +442,7 @@ def move_settings(settings: NDArray, action: NDArray, change: NDArray, setup: ND
 @numba.njit(cache=True)
 def actuate(plant: Plant, action: NDArray, setup: NDArray) -> None:
     """Phase 1 of every copy: the actuator's move of the settings by ``action`` ``(B, m)``."""
+    plant = Plant(*plant)
     for i in range(plant.settings.shape[0]):
         _actuate(plant, action, setup, i)
 
@@ -430,6 +451,7 @@ def actuate(plant: Plant, action: NDArray, setup: NDArray) -> None:
 def configure(plant: Plant, design: Design, tables: Tables, rows: NDArray,
               setup: NDArray) -> None:
     """Phase 2 of copies ``rows``: absorbers and flow from their settings and current wind."""
+    plant, design, tables = Plant(*plant), Design(*design), Tables(*tables)
     for i in rows:
         _configure(plant, design, tables, setup, i)
 
@@ -438,6 +460,7 @@ def configure(plant: Plant, design: Design, tables: Tables, rows: NDArray,
 def prepare(plant: Plant, design: Design, tables: Tables, action: NDArray,
             setup: NDArray) -> None:
     """Phases 1 and 2 of every copy (the ROM's decision before its integration)."""
+    plant, design, tables = Plant(*plant), Design(*design), Tables(*tables)
     for i in range(plant.settings.shape[0]):
         _actuate(plant, action, setup, i)
         _configure(plant, design, tables, setup, i)
@@ -446,28 +469,70 @@ def prepare(plant: Plant, design: Design, tables: Tables, action: NDArray,
 @numba.njit(cache=True)
 def slow_measure(slow: SlowState, outputs: Outputs, rows: NDArray, setup: NDArray) -> None:
     """Phase 4 of copies ``rows`` on their slow state (after a warm-up)."""
+    slow, outputs = SlowState(*slow), Outputs(*outputs)
     for i in rows:
         _measure(slow, outputs, setup, i)
+
+
+@numba.njit(cache=True, inline="always")
+def _observe(plant: Plant, outputs: Outputs, tables: Tables, obs: NDArray, setup: NDArray,
+             i: int, row: int) -> None:
+    """Copy ``i``'s sensor observation into ``obs[row]`` (its first ``2 + m`` columns): the
+    readings, then the settings."""
+    n = plant.steps[i]
+    relative, frequency = _sensor_readings(outputs.amplitude[i], tables.wind[n, i],
+                                           tables.noise[n, i], setup)
+    obs[row, 0] = relative
+    obs[row, 1] = frequency
+    for j in range(plant.settings.shape[1]):
+        obs[row, 2 + j] = plant.settings[i, j]
+
+
+@numba.njit(cache=True, inline="always")
+def _readings(plant: Plant, outputs: Outputs, i: int, out: NDArray) -> None:
+    """Copy ``i``'s ``(A, ω̄_s, ω_y, amplitude term, effort term, status, reward, terminated,
+    decisions)`` into ``out``."""
+    out[0] = outputs.amplitude[i]
+    out[1] = plant.omega_s[i]
+    out[2] = plant.omega_y[i]
+    out[3] = outputs.terms[i, TERM_AMPLITUDE]
+    out[4] = outputs.terms[i, TERM_EFFORT]
+    out[5] = plant.status[i]
+    out[6] = outputs.reward[i]
+    out[7] = 1.0 if outputs.terminated[i] else 0.0
+    out[8] = plant.steps[i]
 
 
 @numba.njit(cache=True)
 def observe_sensors(plant: Plant, outputs: Outputs, tables: Tables, obs: NDArray,
                     setup: NDArray) -> None:
-    """Sensor observations of every copy into ``obs`` (its first ``2 + m`` columns): the
-    readings, then the settings."""
+    """Sensor observations of every copy into ``obs`` (its first ``2 + m`` columns)."""
+    plant, outputs, tables = Plant(*plant), Outputs(*outputs), Tables(*tables)
     for i in range(outputs.amplitude.shape[0]):
-        n = plant.steps[i]
-        relative, frequency = _sensor_readings(outputs.amplitude[i], tables.wind[n, i],
-                                               tables.noise[n, i], setup)
-        obs[i, 0] = relative
-        obs[i, 1] = frequency
-        for j in range(plant.settings.shape[1]):
-            obs[i, 2 + j] = plant.settings[i, j]
+        _observe(plant, outputs, tables, obs, setup, i, i)
+
+
+@numba.njit(cache=True)
+def readings(plant: Plant, outputs: Outputs, i: int, out: NDArray) -> None:
+    """Copy ``i``'s readings (:func:`_readings`) into ``out`` (9 entries)."""
+    plant, outputs = Plant(*plant), Outputs(*outputs)
+    _readings(plant, outputs, i, out)
+
+
+@numba.njit(cache=True)
+def report(plant: Plant, outputs: Outputs, tables: Tables, setup: NDArray, i: int,
+           obs: NDArray, out: NDArray) -> None:
+    """Copy ``i``'s sensor observation (into ``obs[0]``) and readings (into ``out``): what a
+    single environment returns after a step, in one call."""
+    plant, outputs, tables = Plant(*plant), Outputs(*outputs), Tables(*tables)
+    _observe(plant, outputs, tables, obs, setup, i, 0)
+    _readings(plant, outputs, i, out)
 
 
 @numba.njit(cache=True)
 def score(plant: Plant, outputs: Outputs, setup: NDArray) -> None:
     """Phase 5 of every copy: reward terms, rewards and terminations."""
+    plant, outputs = Plant(*plant), Outputs(*outputs)
     for i in range(outputs.amplitude.shape[0]):
         _score(plant, outputs, setup, i)
 
@@ -477,6 +542,7 @@ def slow_settle(plant: Plant, slow: SlowState, rows: NDArray, duration: float,
                 setup: NDArray) -> None:
     """Advance the slow state of copies ``rows`` by ``duration`` at their current parameters
     (warm-up, planning)."""
+    plant, slow = Plant(*plant), SlowState(*slow)
     _settle_rows(plant, slow, rows, duration, setup)
 
 
@@ -485,16 +551,18 @@ def slow_settle_parallel(plant: Plant, slow: SlowState, rows: NDArray, duration:
                          setup: NDArray, size: int) -> None:
     """:func:`slow_settle` with the copies spread over threads, ``size`` per task
     (:func:`chunk_size`)."""
+    plant, slow = Plant(*plant), SlowState(*slow)
     count = rows.shape[0]
     for task in numba.prange((count + size - 1) // size):
         lo = task * size
-        _settle_rows(plant, slow, rows[lo:min(count, lo + size)], duration, setup)
+        _settle_task(plant, slow, rows[lo:min(count, lo + size)], duration, setup)
 
 
 @numba.njit(cache=True)
 def track_frequencies(plant: Plant, rows: NDArray, setup: NDArray) -> None:
     """Update the structural frequency of copies ``rows`` on the followed branch in place
     (``nan`` if lost)."""
+    plant = Plant(*plant)
     branch = int(setup[S_BRANCH])
     for i in rows:
         plant.omega_y[i] = branch_frequency(plant.params[i], branch, plant.omega_y[i])
@@ -504,6 +572,8 @@ def track_frequencies(plant: Plant, rows: NDArray, setup: NDArray) -> None:
 def slow_decision(plant: Plant, design: Design, tables: Tables, slow: SlowState,
                   outputs: Outputs, action: NDArray, setup: NDArray) -> None:
     """One whole decision of every copy on the slow flow (serial)."""
+    plant, design, tables = Plant(*plant), Design(*design), Tables(*tables)
+    slow, outputs = SlowState(*slow), Outputs(*outputs)
     _slow_decisions(plant, design, tables, slow, outputs, action, setup, 0, slow.z.shape[0])
 
 
@@ -513,11 +583,13 @@ def slow_decision_parallel(plant: Plant, design: Design, tables: Tables, slow: S
                            size: int) -> None:
     """:func:`slow_decision` with the copies spread over threads, ``size`` per task
     (:func:`chunk_size`)."""
+    plant, design, tables = Plant(*plant), Design(*design), Tables(*tables)
+    slow, outputs = SlowState(*slow), Outputs(*outputs)
     batch = slow.z.shape[0]
     for task in numba.prange((batch + size - 1) // size):
         lo = task * size
-        _slow_decisions(plant, design, tables, slow, outputs, action, setup, lo,
-                        min(batch, lo + size))
+        _decision_task(plant, design, tables, slow, outputs, action, setup, lo,
+                       min(batch, lo + size))
 
 
 @numba.njit(cache=True)
@@ -532,18 +604,6 @@ def action_fault(action: NDArray) -> int:
         if abs(v) > 1.0 + 1e-6:
             return 2
     return 0
-
-
-@numba.njit(cache=True)
-def readings(plant: Plant, outputs: Outputs, i: int, out: NDArray) -> None:
-    """Copy ``i``'s ``(A, ω̄_s, ω_y, amplitude term, effort term, status)`` into ``out``
-    (a single environment's ``info`` in one call)."""
-    out[0] = outputs.amplitude[i]
-    out[1] = plant.omega_s[i]
-    out[2] = plant.omega_y[i]
-    out[3] = outputs.terms[i, TERM_AMPLITUDE]
-    out[4] = outputs.terms[i, TERM_EFFORT]
-    out[5] = plant.status[i]
 
 
 @numba.njit(cache=True)
