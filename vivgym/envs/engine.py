@@ -48,6 +48,9 @@ from vivgym.envs.layout import (
     TERM_AMPLITUDE,
     TERM_EFFORT,
     WAKE_OBSERVATION_MAX,
+    Z_B,
+    Z_IM,
+    Z_RE,
     DecisionParams,
     Design,
     Outputs,
@@ -62,7 +65,7 @@ from vivgym.envs.layout import (
 )
 from vivgym.physics.basis import modal_basis
 from vivgym.physics.integrators import LawsonBatch
-from vivgym.physics.rom import rom_parameters, state_size
+from vivgym.physics.rom import X_ABSORBERS, X_DY, X_Y, rom_parameters, state_size
 from vivgym.physics.slowflow import absorber_amplitudes, structural_branch
 from vivgym.physics.states import complex_amplitudes, rom_state
 from vivgym.wind import sample_wind, sample_winds
@@ -166,7 +169,7 @@ class Engine:
                           self._setup)
         slow = SlowState.at_rest(1, self.free_wake)
         self._settle(plant, slow, rows, max(self.config.warmup_time, 20000.0))
-        scale = kernels.sensor_amplitude(self.sensor_gain, slow.z[0, 0], slow.z[0, 1])
+        scale = kernels.sensor_amplitude(self.sensor_gain, slow.z[0, Z_RE], slow.z[0, Z_IM])
         if plant.status[0] != OK or not scale > 1e-12:
             raise ValueError("amplitude_scale: 'auto' finds no vibration of the nominal system "
                              "at the reference wind; give a number")
@@ -176,7 +179,7 @@ class Engine:
         """Slow-flow states of copies ``rows`` after ``duration`` from rest with the free wake
         (and their structural frequencies and status), in place."""
         slow.z[rows] = 0.0
-        slow.z[rows, 2] = 0.5 * self.free_wake
+        slow.z[rows, Z_B] = 0.5 * self.free_wake
         slow.h[rows] = 1.0
         kp, ks = tuple(plant), tuple(slow)
         if duration > 0.0:
@@ -453,13 +456,13 @@ class PlanningBatch:
     def envelope(self) -> NDArray:
         """``|Ã|`` of each candidate (half its modal cable amplitude)."""
         z = self.slow.z
-        return np.hypot(z[:, 0], z[:, 1])
+        return np.hypot(z[:, Z_RE], z[:, Z_IM])
 
     def relative_amplitude(self) -> NDArray:
         """Sensor amplitude over ``a_ref`` of each candidate."""
         z = self.slow.z
         out = np.empty(len(z))
-        kernels.sensor_amplitudes(self._relative_gain, z[:, 0], z[:, 1], out)
+        kernels.sensor_amplitudes(self._relative_gain, z[:, Z_RE], z[:, Z_IM], out)
         return out
 
     def ok(self) -> NDArray[np.bool_]:
@@ -532,8 +535,8 @@ class RomEngine(Engine):
         x, _ = self.lawson.advance(self.x, self.n_steps - spp)
         x, records = self.lawson.advance(x, spp, stride=1)
         # measure: the mean envelope sqrt(y² + (ẏ/ω̄_s)²) over the last shedding period
-        envelope = np.sqrt(records[:, :, 0] ** 2
-                           + (records[:, :, 1] / p.omega_s[:, None]) ** 2).mean(axis=1)
+        envelope = np.sqrt(records[:, :, X_Y] ** 2
+                           + (records[:, :, X_DY] / p.omega_s[:, None]) ** 2).mean(axis=1)
         kernels.track_frequencies(self._kp, self._all, self._setup)
         ok = np.all(np.isfinite(x), axis=1) & np.isfinite(envelope)
         p.status[:] = np.where(ok, OK, NOT_FINITE)
@@ -548,7 +551,7 @@ class RomEngine(Engine):
                                                     self.plant.omega_s))
 
     def cable_snapshot(self, i: int) -> tuple[float, NDArray]:
-        return float(self.x[i, 0]), self.x[i, 4::2].copy()
+        return float(self.x[i, X_Y]), self.x[i, X_ABSORBERS::2].copy()
 
 
 def make_engine(backend: str, config: EnvConfig, batch: int = 1, *,

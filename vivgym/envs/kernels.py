@@ -73,6 +73,8 @@ from vivgym.envs.layout import (
     TERM_AMPLITUDE,
     TERM_EFFORT,
     UNDERFLOW,
+    Z_IM,
+    Z_RE,
     Design,
     Outputs,
     Plant,
@@ -338,7 +340,8 @@ def _configure(plant: Plant, design: Design, tables: Tables, setup: NDArray, i: 
 @numba.njit(cache=True, inline="always")
 def _measure(slow: SlowState, outputs: Outputs, setup: NDArray, i: int) -> None:
     """Phase 4 (slow flow): copy ``i``'s sensor amplitude from its slow state."""
-    outputs.amplitude[i] = sensor_amplitude(setup[S_SENSOR_GAIN], slow.z[i, 0], slow.z[i, 1])
+    outputs.amplitude[i] = sensor_amplitude(setup[S_SENSOR_GAIN], slow.z[i, Z_RE],
+                                            slow.z[i, Z_IM])
 
 
 @numba.njit(cache=True, inline="always")

@@ -42,6 +42,9 @@ __all__ = [
     "TERM_AMPLITUDE",
     "TERM_EFFORT",
     "WAKE_OBSERVATION_MAX",
+    "Z_B",
+    "Z_IM",
+    "Z_RE",
     "DecisionParams",
     "Design",
     "Outputs",
@@ -62,6 +65,9 @@ OK, UNDERFLOW, NOT_FINITE, NO_MODE = 0, 1, 2, 3
 FAILURES = {UNDERFLOW: "slow-flow step underflow", NOT_FINITE: "non-finite state",
             NO_MODE: "structural mode lost"}
 """``info["failure"]`` of each failing status (``""`` for :data:`OK`)."""
+
+Z_RE, Z_IM, Z_B = 0, 1, 2
+"""Columns of :attr:`SlowState.z`: ``Re u``, ``Im u`` (cable), ``b`` (wake)."""
 
 TERM_AMPLITUDE, TERM_EFFORT = 0, 1
 """Columns of :attr:`Outputs.terms`."""
@@ -238,7 +244,7 @@ class SlowState(NamedTuple):
     def at_rest(cls, batch: int, free_wake: float) -> SlowState:
         """Cable at rest, the wake at the uncoupled amplitude ``q_free = 2b``."""
         z = np.zeros((batch, 3))
-        z[:, 2] = 0.5 * free_wake
+        z[:, Z_B] = 0.5 * free_wake
         return cls(z, np.full(batch, 1.0))
 
 
@@ -278,7 +284,8 @@ class Tables(NamedTuple):
 def wake_polar(z: NDArray) -> tuple[NDArray, NDArray, NDArray]:
     """``(a, q, Γ)`` of slow states ``z`` ``(B, 3)``: cable amplitude ``a = 2|u|``, wake
     amplitude ``q = 2b``, phase of the wake ahead of the cable ``Γ = −arg u``."""
-    return (2.0 * np.hypot(z[:, 0], z[:, 1]), 2.0 * z[:, 2], -np.arctan2(z[:, 1], z[:, 0]))
+    return (2.0 * np.hypot(z[:, Z_RE], z[:, Z_IM]), 2.0 * z[:, Z_B],
+            -np.arctan2(z[:, Z_IM], z[:, Z_RE]))
 
 
 def wake_from_polar(a: float, q: float, gamma: float) -> NDArray[np.float64]:
@@ -293,7 +300,7 @@ def wake_amplitudes(z: NDArray, angle: NDArray | float
     """Complex amplitudes ``(A, B)`` of slow states ``z`` ``(B, 3)`` whose wake frame has
     turned by ``angle`` (rad): ``A = u e^{i angle}``, ``B = b e^{i angle}``."""
     turn = np.exp(1j * np.asarray(angle))
-    return (z[:, 0] + 1j * z[:, 1]) * turn, z[:, 2] * turn
+    return (z[:, Z_RE] + 1j * z[:, Z_IM]) * turn, z[:, Z_B] * turn
 
 
 def amplitudes_polar(a: NDArray, b: NDArray) -> tuple[NDArray, NDArray, NDArray]:

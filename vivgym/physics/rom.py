@@ -49,6 +49,11 @@ __all__ = [
     "P_STIFFNESS",
     "P_WAKE",
     "P_WAKE_RATIO",
+    "X_ABSORBERS",
+    "X_DQ",
+    "X_DY",
+    "X_Q",
+    "X_Y",
     "RomParameters",
     "cubic_terms",
     "energy",
@@ -73,6 +78,9 @@ ABSORBER_STRIDE = 5
 """Entries per absorber block; absorber ``p``'s block starts at ``HEAD + ABSORBER_STRIDE p``."""
 A_Y, A_INV_ALPHA2, A_K, A_GAMMA, A_C = range(ABSORBER_STRIDE)
 """Offsets in an absorber block: ``Y_p``, ``1/α2p``, ``k_p``, ``γ_p``, ``c_p``."""
+X_Y, X_DY, X_Q, X_DQ, X_ABSORBERS = range(5)
+"""Indices of the state ``x``: ``y``, ``ẏ``, ``q``, ``q̇``; absorber ``p``'s ``v_p`` at
+``X_ABSORBERS + 2p``, ``v̇_p`` next."""
 
 
 @numba.njit(cache=True)
