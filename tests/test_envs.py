@@ -200,6 +200,26 @@ def test_a_failed_copy_reports_its_failure_in_the_vector_info() -> None:
     assert all(text for text in info["failure"])
 
 
+def test_a_planning_batch_steps_like_the_engine() -> None:
+    """The oracle's candidates run the engine's own phases: in a steady wind without sensor
+    noise, a candidate moved by the action the environment takes ends where the environment
+    does (to the round trip of the start through ``(a, q, Γ)``)."""
+    env = gym.make(SLOW, wind={"kind": "constant"}, sensor={"frequency_noise": 0.0},
+                   **SHORT).unwrapped
+    env.reset(seed=0)
+    engine = env.engine
+    targets = np.array([[0.8, 0.2, -0.6, 1.0], [-1.0, -1.0, -1.0, -1.0]])
+    plan = engine.planning_batch(len(targets))
+    plan.move(targets)
+    env.step(targets[0])
+    assert plan.ok().all()
+    np.testing.assert_allclose(plan.slow.z[0], engine.slow.z[0], rtol=1e-9)
+    assert plan.relative_amplitude()[0] == pytest.approx(
+        engine.info(0)["amplitude"] / engine.amplitude_scale, rel=1e-9)
+    np.testing.assert_array_equal(plan.plant.settings[0], engine.settings_of(0))
+    assert not np.allclose(plan.slow.z[1], plan.slow.z[0])  # the other candidate differs
+
+
 def test_decision_params_fill_every_setup_entry_once() -> None:
     """The kernels' setup vector is packed in one place; the actuator part is the mapping's."""
     from vivgym.envs import layout
