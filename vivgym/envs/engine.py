@@ -237,8 +237,8 @@ class Engine:
              active: NDArray | None = None) -> None:
         """Apply validated actions ``(B, m)`` to every copy and advance one decision.
 
-        Results are read by :meth:`observation`, :meth:`rewards`, :meth:`outcome`,
-        :meth:`info` (a failed copy keeps its last finite state). ``active`` (bool, ``(B,)``)
+        Results are read by :meth:`observation`, :meth:`rewards`, :meth:`info`,
+        :meth:`report` (a failed copy keeps its last finite state). ``active`` (bool, ``(B,)``)
         marks the copies whose episode goes on; the others are about to be reset and draw
         nothing from their generator.
         """
