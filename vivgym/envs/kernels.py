@@ -73,6 +73,7 @@ from vivgym.envs.layout import (
     TERM_AMPLITUDE,
     TERM_EFFORT,
     UNDERFLOW,
+    Z_B,
     Z_IM,
     Z_RE,
     Design,
@@ -311,10 +312,11 @@ def _integrate_slow(z: NDArray, h: NDArray, slow_k: NDArray, status: NDArray, du
                                     h[i])
         if h_next < 0.0:
             status[i] = UNDERFLOW
-        elif not (math.isfinite(y[0]) and math.isfinite(y[1]) and math.isfinite(y[2])):
+        elif not (math.isfinite(y[Z_RE]) and math.isfinite(y[Z_IM])
+                  and math.isfinite(y[Z_B])):
             status[i] = NOT_FINITE
         else:
-            z[i, 0], z[i, 1], z[i, 2] = y[0], y[1], y[2]
+            z[i, Z_RE], z[i, Z_IM], z[i, Z_B] = y[Z_RE], y[Z_IM], y[Z_B]
             h[i] = h_next
 
 
