@@ -74,8 +74,9 @@ __all__ = ["BACKENDS", "Engine", "PlanningBatch", "RomEngine", "SlowFlowEngine",
 
 BACKENDS = ("rom", "slowflow")
 
-_FAILURE_TEXT = np.array([FAILURES.get(code, "") for code in range(max(FAILURES) + 1)])
-"""``info["failure"]`` by status code."""
+_FAILURE_TEXT = np.array([FAILURES.get(code, "") for code in range(max(FAILURES) + 1)],
+                         dtype=object)
+"""``info["failure"]`` by status code (Python strings: an object array is the cheapest)."""
 
 
 class Engine:
@@ -327,7 +328,9 @@ class Engine:
         if rows is None:
             amplitude, omega_s, omega_y = amplitude.copy(), omega_s.copy(), omega_y.copy()
             k, c = k.copy(), c.copy()
-        return self._info(amplitude, omega_s, omega_y, k, c, _FAILURE_TEXT[p.status[at]],
+        status = p.status[at]
+        failure = _FAILURE_TEXT[status]
+        return self._info(amplitude, omega_s, omega_y, k, c, failure,
                           (o.terms[at, TERM_AMPLITUDE], o.terms[at, TERM_EFFORT]) if terms
                           else None)
 

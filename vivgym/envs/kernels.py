@@ -5,8 +5,8 @@ One ROM parameter vector per copy (layout :data:`vivgym.physics.rom.HEAD`, field
 its coefficients from it (:func:`~vivgym.physics.slowflow.slow_vector_from_rom`) about the
 structural mode followed by branch (:func:`~vivgym.physics.slowflow.branch_frequency`).
 
-A decision is five phases, each written once here as a per-copy inline function (see
-:mod:`vivgym.envs.actuation` and :mod:`vivgym.envs.spaces` for their statement):
+A decision is five phases, each written once here as an inline function over copies ``rows``
+(see :mod:`vivgym.envs.actuation` and :mod:`vivgym.envs.spaces` for their statement):
 
 1. :func:`_actuate` — the actuator moves the settings towards/along the action;
 2. :func:`_configure` — settings → ``k_p``, ``c_p``; wind ``u_k`` → ``ω̄_s`` and the flow terms;
@@ -16,8 +16,8 @@ A decision is five phases, each written once here as a per-copy inline function 
 4. :func:`_measure` — the sensor amplitude (:func:`sensor_amplitude`);
 5. :func:`_score` — reward terms, reward and termination.
 
-The fused slow-flow decision (:func:`slow_decision`) composes them per copy; the ROM path
-(:func:`prepare`, then :func:`score`) and the oracle's planning batch
+The fused slow-flow decision (:func:`slow_decision`) composes them over a task's copies; the
+ROM path (:func:`prepare`, then :func:`score`) and the oracle's planning batch
 (:class:`~vivgym.envs.engine.PlanningBatch`: :func:`actuate`, :func:`configure`,
 :func:`slow_settle`) call the same functions. The batch functions loop over copies, serially
 (single environments) or over threads (vector environments), so both step alike: to round-off,
@@ -25,13 +25,13 @@ as numba compiles the serial and the parallel loop separately and the last bit o
 root (the structural frequency) can differ between them.
 
 Kernels take the engine's named state (:mod:`vivgym.envs.layout`: ``Plant``, ``Design``,
-``Tables``, ``SlowState``, ``Outputs``, named tuples of arrays) and the scalars of
-:class:`~vivgym.envs.layout.DecisionParams` packed in one ``setup`` vector (indices ``S_*``,
-defined in :mod:`vivgym.envs.layout` only). Each entry point accepts the state as named or as
-plain tuples (``tuple(plant)``) and names it first (``Plant(*plant)``): numba's dispatcher types
-plain tuples of arrays in C but named tuples in Python, about 0.4 µs per array and call, which
-would cost a single environment a third of its speed; the engine therefore passes plain tuples
-of its named state (``Engine._flatten``).
+``Tables``, ``SlowState``, ``Outputs``) as plain tuples of its arrays (``tuple(plant)``) and
+read the fields by the index constants defined there (``plant[PLANT_STEPS]``): numba's
+dispatcher types plain tuples in C but named tuples in Python (about 0.4 µs per array and
+call, a third of a single environment's step), and a named tuple rebuilt inside a kernel costs
+reference counting at every field read in a loop (20× on the vector observation). The
+scalars of :class:`~vivgym.envs.layout.DecisionParams` travel packed in one ``setup`` vector
+(indices ``S_*``, defined in :mod:`vivgym.envs.layout` only).
 """
 
 from __future__ import annotations
@@ -43,9 +43,25 @@ import numpy as np
 from numpy.typing import NDArray
 
 from vivgym.envs.layout import (
+    DESIGN_BASE,
+    DESIGN_C_UNIT,
+    DESIGN_K_NOMINAL,
     NO_MODE,
     NOT_FINITE,
     OK,
+    OUT_AMPLITUDE,
+    OUT_REWARD,
+    OUT_TERMINATED,
+    OUT_TERMS,
+    PLANT_C,
+    PLANT_CHANGE,
+    PLANT_K,
+    PLANT_OMEGA_S,
+    PLANT_OMEGA_Y,
+    PLANT_PARAMS,
+    PLANT_SETTINGS,
+    PLANT_STATUS,
+    PLANT_STEPS,
     S_AREF,
     S_ATOL,
     S_BRANCH,
@@ -70,6 +86,10 @@ from vivgym.envs.layout import (
     S_T,
     S_W_AMPLITUDE,
     S_W_EFFORT,
+    SLOW_H,
+    SLOW_Z,
+    TABLE_NOISE,
+    TABLE_WIND,
     TERM_AMPLITUDE,
     TERM_EFFORT,
     UNDERFLOW,
@@ -224,10 +244,9 @@ def sensor_amplitudes(gain: float, re: NDArray, im: NDArray, out: NDArray) -> No
 @numba.njit(cache=True)
 def measured_frequencies(tables: Tables, plant: Plant, setup: NDArray, out: NDArray) -> None:
     """``ω_meas/ω_ref`` of every copy (what the frequency sensor reads) into ``out``."""
-    tables, plant = Tables(*tables), Plant(*plant)
     for i in range(out.shape[0]):
-        n = plant.steps[i]
-        out[i] = _measured(tables.wind[n, i], tables.noise[n, i], setup)
+        n = plant[PLANT_STEPS][i]
+        out[i] = _measured(tables[TABLE_WIND][n, i], tables[TABLE_NOISE][n, i], setup)
 
 
 @numba.njit(cache=True, inline="always")
@@ -320,37 +339,65 @@ def _integrate_slow(z: NDArray, h: NDArray, slow_k: NDArray, status: NDArray, du
             h[i] = h_next
 
 
-# --- the phases of a decision, per copy ---------------------------------------------------------
+# --- the phases of a decision, over copies ``rows`` --------------------------------------------
+#
+# Each phase takes the named state (plain tuples) once and loops over its copies: passing
+# tuples to an inlined function per copy would reference-count every array of every tuple
+# for every copy. Copies are independent, so phase-major order (every copy's phase 1, then
+# every copy's phase 2, …) does each copy's arithmetic exactly as copy-major order would.
 
 
 @numba.njit(cache=True, inline="always")
-def _actuate(plant: Plant, action: NDArray, setup: NDArray, i: int) -> None:
-    """Phase 1: the actuator moves copy ``i``'s settings by its action (``plant.change``)."""
-    _move(plant.settings, action, plant.change, setup, i)
+def _actuate(plant: Plant, action: NDArray, setup: NDArray, rows: NDArray) -> None:
+    """Phase 1: the actuator moves the settings of copies ``rows`` by their actions (and
+    records the change)."""
+    settings, change = plant[PLANT_SETTINGS], plant[PLANT_CHANGE]
+    for i in rows:
+        _move(settings, action, change, setup, i)
 
 
 @numba.njit(cache=True, inline="always")
-def _configure(plant: Plant, design: Design, tables: Tables, setup: NDArray, i: int) -> None:
-    """Phase 2: copy ``i``'s absorbers (``k_p``, ``c_p``) from its settings and its flow from
-    the wind of its current decision (``ω̄_s = u ω_ref``), into its ROM parameters."""
-    _absorbers(plant.settings, design.k_nominal, design.c_unit, plant.k, plant.c, setup, i)
-    u = tables.wind[plant.steps[i], i]
-    plant.omega_s[i] = u * setup[S_OMEGA_REF]
-    _flow(plant.params, design.base, plant.k, plant.c, plant.omega_s[i], u, setup, i)
+def _configure(plant: Plant, design: Design, tables: Tables, setup: NDArray,
+               rows: NDArray) -> None:
+    """Phase 2: the absorbers (``k_p``, ``c_p``) of copies ``rows`` from their settings and
+    their flow from the wind of their current decision (``ω̄_s = u ω_ref``), into their ROM
+    parameters."""
+    settings, k, c = plant[PLANT_SETTINGS], plant[PLANT_K], plant[PLANT_C]
+    params, omega_s, steps = plant[PLANT_PARAMS], plant[PLANT_OMEGA_S], plant[PLANT_STEPS]
+    base, k_nominal, c_unit = design[DESIGN_BASE], design[DESIGN_K_NOMINAL], design[DESIGN_C_UNIT]
+    wind = tables[TABLE_WIND]
+    for i in rows:
+        _absorbers(settings, k_nominal, c_unit, k, c, setup, i)
+        u = wind[steps[i], i]
+        omega_s[i] = u * setup[S_OMEGA_REF]
+        _flow(params, base, k, c, omega_s[i], u, setup, i)
 
 
 @numba.njit(cache=True, inline="always")
-def _measure(slow: SlowState, outputs: Outputs, setup: NDArray, i: int) -> None:
-    """Phase 4 (slow flow): copy ``i``'s sensor amplitude from its slow state."""
-    outputs.amplitude[i] = sensor_amplitude(setup[S_SENSOR_GAIN], slow.z[i, Z_RE],
-                                            slow.z[i, Z_IM])
+def _coefficients(plant: Plant, setup: NDArray, rows: NDArray, out: NDArray) -> None:
+    """Structural frequency and slow-flow coefficients (``out[m]`` for ``rows[m]``) of copies
+    ``rows``, before they integrate the slow flow; status ``OK`` or ``NO_MODE``."""
+    params, omega_y, status = plant[PLANT_PARAMS], plant[PLANT_OMEGA_Y], plant[PLANT_STATUS]
+    for m in range(rows.shape[0]):
+        _slow_coefficients(params, omega_y, status, setup, out[m], rows[m])
 
 
 @numba.njit(cache=True, inline="always")
-def _score(plant: Plant, outputs: Outputs, setup: NDArray, i: int) -> None:
-    """Phase 5: copy ``i``'s reward terms, reward and termination."""
-    _score_arrays(outputs.amplitude, plant.change, plant.status, outputs.terms, outputs.reward,
-                  outputs.terminated, setup, i)
+def _measure(slow: SlowState, outputs: Outputs, setup: NDArray, rows: NDArray) -> None:
+    """Phase 4 (slow flow): the sensor amplitude of copies ``rows`` from their slow state."""
+    z, amplitude = slow[SLOW_Z], outputs[OUT_AMPLITUDE]
+    for i in rows:
+        amplitude[i] = sensor_amplitude(setup[S_SENSOR_GAIN], z[i, Z_RE], z[i, Z_IM])
+
+
+@numba.njit(cache=True, inline="always")
+def _score(plant: Plant, outputs: Outputs, setup: NDArray, rows: NDArray) -> None:
+    """Phase 5: reward terms, reward and termination of copies ``rows``."""
+    amplitude, terms = outputs[OUT_AMPLITUDE], outputs[OUT_TERMS]
+    reward, terminated = outputs[OUT_REWARD], outputs[OUT_TERMINATED]
+    change, status = plant[PLANT_CHANGE], plant[PLANT_STATUS]
+    for i in rows:
+        _score_arrays(amplitude, change, status, terms, reward, terminated, setup, i)
 
 
 @numba.njit(cache=True, inline="always")
@@ -360,21 +407,22 @@ def _settle_rows(plant: Plant, slow: SlowState, rows: NDArray, duration: float,
     copies ``rows`` (warm-ups, planning), gathered into local arrays and written back."""
     count = rows.shape[0]
     slow_k = np.empty((count, SLOW_HEAD))
+    _coefficients(plant, setup, rows, slow_k)
+    z, h, status = slow[SLOW_Z], slow[SLOW_H], plant[PLANT_STATUS]
     y = np.empty((count, 3))
     hh = np.empty(count)
     st = np.empty(count, dtype=np.int64)
     for m in range(count):
         i = rows[m]
-        _slow_coefficients(plant.params, plant.omega_y, plant.status, setup, slow_k[m], i)
-        st[m] = plant.status[i]
-        y[m] = slow.z[i]
-        hh[m] = slow.h[i]
+        st[m] = status[i]
+        y[m] = z[i]
+        hh[m] = h[i]
     _integrate_slow(y, hh, slow_k, st, duration, setup)
     for m in range(count):
         i = rows[m]
-        slow.z[i] = y[m]
-        slow.h[i] = hh[m]
-        plant.status[i] = st[m]
+        z[i] = y[m]
+        h[i] = hh[m]
+        status[i] = st[m]
 
 
 @numba.njit(cache=True, inline="always")
@@ -383,17 +431,18 @@ def _slow_decisions(plant: Plant, design: Design, tables: Tables, slow: SlowStat
                     hi: int) -> None:
     """A decision of copies ``lo … hi−1``, the five phases fused: actuate, configure (and the
     slow-flow coefficients), integrate over ``T`` side by side, measure, score."""
+    rows = np.arange(lo, hi)
     slow_k = np.empty((hi - lo, SLOW_HEAD))
-    for i in range(lo, hi):
-        _actuate(plant, action, setup, i)
-        _configure(plant, design, tables, setup, i)
-        _slow_coefficients(plant.params, plant.omega_y, plant.status, setup, slow_k[i - lo], i)
-    _integrate_slow(slow.z[lo:hi], slow.h[lo:hi], slow_k, plant.status[lo:hi], setup[S_T],
-                    setup)
-    for i in range(lo, hi):
-        _measure(slow, outputs, setup, i)
-        plant.steps[i] += 1
-        _score(plant, outputs, setup, i)
+    _actuate(plant, action, setup, rows)
+    _configure(plant, design, tables, setup, rows)
+    _coefficients(plant, setup, rows, slow_k)
+    _integrate_slow(slow[SLOW_Z][lo:hi], slow[SLOW_H][lo:hi], slow_k, plant[PLANT_STATUS][lo:hi],
+                    setup[S_T], setup)
+    _measure(slow, outputs, setup, rows)
+    steps = plant[PLANT_STEPS]
+    for i in rows:
+        steps[i] += 1
+    _score(plant, outputs, setup, rows)
 
 
 @numba.njit(cache=True)
@@ -409,8 +458,8 @@ def _decision_task(plant: Plant, design: Design, tables: Tables, slow: SlowState
                    outputs: Outputs, action: NDArray, setup: NDArray, lo: int,
                    hi: int) -> None:
     """:func:`_slow_decisions` as a task of :func:`slow_decision_parallel`: a called, not
-    inlined, function, as numba's parallel loops lose writes made through a named tuple's
-    fields in code inlined into their body (numba 0.68)."""
+    inlined, function, as numba's parallel loops can lose writes made through tuple fields in
+    code inlined into their body (seen with named tuples, numba 0.68)."""
     _slow_decisions(plant, design, tables, slow, outputs, action, setup, lo, hi)
 
 
@@ -447,80 +496,72 @@ def move_settings(settings: NDArray, action: NDArray, change: NDArray, setup: ND
 @numba.njit(cache=True)
 def actuate(plant: Plant, action: NDArray, setup: NDArray) -> None:
     """Phase 1 of every copy: the actuator's move of the settings by ``action`` ``(B, m)``."""
-    plant = Plant(*plant)
-    for i in range(plant.settings.shape[0]):
-        _actuate(plant, action, setup, i)
+    _actuate(plant, action, setup, np.arange(plant[PLANT_SETTINGS].shape[0]))
 
 
 @numba.njit(cache=True)
 def configure(plant: Plant, design: Design, tables: Tables, rows: NDArray,
               setup: NDArray) -> None:
     """Phase 2 of copies ``rows``: absorbers and flow from their settings and current wind."""
-    plant, design, tables = Plant(*plant), Design(*design), Tables(*tables)
-    for i in rows:
-        _configure(plant, design, tables, setup, i)
+    _configure(plant, design, tables, setup, rows)
 
 
 @numba.njit(cache=True)
 def prepare(plant: Plant, design: Design, tables: Tables, action: NDArray,
             setup: NDArray) -> None:
     """Phases 1 and 2 of every copy (the ROM's decision before its integration)."""
-    plant, design, tables = Plant(*plant), Design(*design), Tables(*tables)
-    for i in range(plant.settings.shape[0]):
-        _actuate(plant, action, setup, i)
-        _configure(plant, design, tables, setup, i)
+    rows = np.arange(plant[PLANT_SETTINGS].shape[0])
+    _actuate(plant, action, setup, rows)
+    _configure(plant, design, tables, setup, rows)
 
 
 @numba.njit(cache=True)
 def slow_measure(slow: SlowState, outputs: Outputs, rows: NDArray, setup: NDArray) -> None:
     """Phase 4 of copies ``rows`` on their slow state (after a warm-up)."""
-    slow, outputs = SlowState(*slow), Outputs(*outputs)
-    for i in rows:
-        _measure(slow, outputs, setup, i)
+    _measure(slow, outputs, setup, rows)
 
 
 @numba.njit(cache=True, inline="always")
 def _observe(plant: Plant, outputs: Outputs, tables: Tables, obs: NDArray, setup: NDArray,
-             i: int, row: int) -> None:
-    """Copy ``i``'s sensor observation into ``obs[row]`` (its first ``2 + m`` columns): the
-    readings, then the settings."""
-    n = plant.steps[i]
-    relative, frequency = _sensor_readings(outputs.amplitude[i], tables.wind[n, i],
-                                           tables.noise[n, i], setup)
-    obs[row, 0] = relative
-    obs[row, 1] = frequency
-    for j in range(plant.settings.shape[1]):
-        obs[row, 2 + j] = plant.settings[i, j]
+             lo: int, hi: int) -> None:
+    """Sensor observations of copies ``lo … hi−1`` into ``obs[i − lo]`` (its first ``2 + m``
+    columns): the readings, then the settings."""
+    amplitude, settings, steps = outputs[OUT_AMPLITUDE], plant[PLANT_SETTINGS], plant[PLANT_STEPS]
+    wind, noise = tables[TABLE_WIND], tables[TABLE_NOISE]
+    for i in range(lo, hi):
+        n = steps[i]
+        relative, frequency = _sensor_readings(amplitude[i], wind[n, i], noise[n, i], setup)
+        obs[i - lo, 0] = relative
+        obs[i - lo, 1] = frequency
+        for j in range(settings.shape[1]):
+            obs[i - lo, 2 + j] = settings[i, j]
 
 
 @numba.njit(cache=True, inline="always")
 def _readings(plant: Plant, outputs: Outputs, i: int, out: NDArray) -> None:
     """Copy ``i``'s ``(A, ω̄_s, ω_y, amplitude term, effort term, status, reward, terminated,
     decisions)`` into ``out``."""
-    out[0] = outputs.amplitude[i]
-    out[1] = plant.omega_s[i]
-    out[2] = plant.omega_y[i]
-    out[3] = outputs.terms[i, TERM_AMPLITUDE]
-    out[4] = outputs.terms[i, TERM_EFFORT]
-    out[5] = plant.status[i]
-    out[6] = outputs.reward[i]
-    out[7] = 1.0 if outputs.terminated[i] else 0.0
-    out[8] = plant.steps[i]
+    out[0] = outputs[OUT_AMPLITUDE][i]
+    out[1] = plant[PLANT_OMEGA_S][i]
+    out[2] = plant[PLANT_OMEGA_Y][i]
+    out[3] = outputs[OUT_TERMS][i, TERM_AMPLITUDE]
+    out[4] = outputs[OUT_TERMS][i, TERM_EFFORT]
+    out[5] = plant[PLANT_STATUS][i]
+    out[6] = outputs[OUT_REWARD][i]
+    out[7] = 1.0 if outputs[OUT_TERMINATED][i] else 0.0
+    out[8] = plant[PLANT_STEPS][i]
 
 
 @numba.njit(cache=True)
 def observe_sensors(plant: Plant, outputs: Outputs, tables: Tables, obs: NDArray,
                     setup: NDArray) -> None:
     """Sensor observations of every copy into ``obs`` (its first ``2 + m`` columns)."""
-    plant, outputs, tables = Plant(*plant), Outputs(*outputs), Tables(*tables)
-    for i in range(outputs.amplitude.shape[0]):
-        _observe(plant, outputs, tables, obs, setup, i, i)
+    _observe(plant, outputs, tables, obs, setup, 0, outputs[OUT_AMPLITUDE].shape[0])
 
 
 @numba.njit(cache=True)
 def readings(plant: Plant, outputs: Outputs, i: int, out: NDArray) -> None:
     """Copy ``i``'s readings (:func:`_readings`) into ``out`` (9 entries)."""
-    plant, outputs = Plant(*plant), Outputs(*outputs)
     _readings(plant, outputs, i, out)
 
 
@@ -529,17 +570,14 @@ def report(plant: Plant, outputs: Outputs, tables: Tables, setup: NDArray, i: in
            obs: NDArray, out: NDArray) -> None:
     """Copy ``i``'s sensor observation (into ``obs[0]``) and readings (into ``out``): what a
     single environment returns after a step, in one call."""
-    plant, outputs, tables = Plant(*plant), Outputs(*outputs), Tables(*tables)
-    _observe(plant, outputs, tables, obs, setup, i, 0)
+    _observe(plant, outputs, tables, obs, setup, i, i + 1)
     _readings(plant, outputs, i, out)
 
 
 @numba.njit(cache=True)
 def score(plant: Plant, outputs: Outputs, setup: NDArray) -> None:
     """Phase 5 of every copy: reward terms, rewards and terminations."""
-    plant, outputs = Plant(*plant), Outputs(*outputs)
-    for i in range(outputs.amplitude.shape[0]):
-        _score(plant, outputs, setup, i)
+    _score(plant, outputs, setup, np.arange(outputs[OUT_AMPLITUDE].shape[0]))
 
 
 @numba.njit(cache=True)
@@ -547,7 +585,6 @@ def slow_settle(plant: Plant, slow: SlowState, rows: NDArray, duration: float,
                 setup: NDArray) -> None:
     """Advance the slow state of copies ``rows`` by ``duration`` at their current parameters
     (warm-up, planning)."""
-    plant, slow = Plant(*plant), SlowState(*slow)
     _settle_rows(plant, slow, rows, duration, setup)
 
 
@@ -556,7 +593,6 @@ def slow_settle_parallel(plant: Plant, slow: SlowState, rows: NDArray, duration:
                          setup: NDArray, size: int) -> None:
     """:func:`slow_settle` with the copies spread over threads, ``size`` per task
     (:func:`chunk_size`)."""
-    plant, slow = Plant(*plant), SlowState(*slow)
     count = rows.shape[0]
     for task in numba.prange((count + size - 1) // size):
         lo = task * size
@@ -567,19 +603,18 @@ def slow_settle_parallel(plant: Plant, slow: SlowState, rows: NDArray, duration:
 def track_frequencies(plant: Plant, rows: NDArray, setup: NDArray) -> None:
     """Update the structural frequency of copies ``rows`` on the followed branch in place
     (``nan`` if lost)."""
-    plant = Plant(*plant)
     branch = int(setup[S_BRANCH])
+    params, omega_y = plant[PLANT_PARAMS], plant[PLANT_OMEGA_Y]
     for i in rows:
-        plant.omega_y[i] = branch_frequency(plant.params[i], branch, plant.omega_y[i])
+        omega_y[i] = branch_frequency(params[i], branch, omega_y[i])
 
 
 @numba.njit(cache=True)
 def slow_decision(plant: Plant, design: Design, tables: Tables, slow: SlowState,
                   outputs: Outputs, action: NDArray, setup: NDArray) -> None:
     """One whole decision of every copy on the slow flow (serial)."""
-    plant, design, tables = Plant(*plant), Design(*design), Tables(*tables)
-    slow, outputs = SlowState(*slow), Outputs(*outputs)
-    _slow_decisions(plant, design, tables, slow, outputs, action, setup, 0, slow.z.shape[0])
+    _slow_decisions(plant, design, tables, slow, outputs, action, setup, 0,
+                    slow[SLOW_Z].shape[0])
 
 
 @numba.njit(cache=True, parallel=True)
@@ -588,9 +623,7 @@ def slow_decision_parallel(plant: Plant, design: Design, tables: Tables, slow: S
                            size: int) -> None:
     """:func:`slow_decision` with the copies spread over threads, ``size`` per task
     (:func:`chunk_size`)."""
-    plant, design, tables = Plant(*plant), Design(*design), Tables(*tables)
-    slow, outputs = SlowState(*slow), Outputs(*outputs)
-    batch = slow.z.shape[0]
+    batch = slow[SLOW_Z].shape[0]
     for task in numba.prange((batch + size - 1) // size):
         lo = task * size
         _decision_task(plant, design, tables, slow, outputs, action, setup, lo,

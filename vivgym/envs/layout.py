@@ -278,6 +278,24 @@ class Tables(NamedTuple):
                    np.full(batch, horizon, dtype=np.int64), np.zeros(batch))
 
 
+# --- field indices of the named state, for the kernels ----------------------------------------
+#
+# The engine passes its named tuples to the kernels as plain tuples of the same arrays (numba's
+# dispatcher types plain tuples in C, named tuples in Python at about 0.4 µs per array and call;
+# and fields read from a named tuple built inside a kernel cost reference counting in every
+# loop iteration). The kernels read their fields by these indices, derived from the classes.
+
+(PLANT_SETTINGS, PLANT_CHANGE, PLANT_K, PLANT_C, PLANT_PARAMS, PLANT_OMEGA_S, PLANT_OMEGA_Y,
+ PLANT_STEPS, PLANT_STATUS) = (Plant._fields.index(f) for f in (
+    "settings", "change", "k", "c", "params", "omega_s", "omega_y", "steps", "status"))
+DESIGN_BASE, DESIGN_K_NOMINAL, DESIGN_C_UNIT = (Design._fields.index(f) for f in (
+    "base", "k_nominal", "c_unit"))
+SLOW_Z, SLOW_H = (SlowState._fields.index(f) for f in ("z", "h"))
+OUT_AMPLITUDE, OUT_TERMS, OUT_REWARD, OUT_TERMINATED = (Outputs._fields.index(f) for f in (
+    "amplitude", "terms", "reward", "terminated"))
+TABLE_WIND, TABLE_NOISE, TABLE_FILLED, TABLE_PHASE = (Tables._fields.index(f) for f in (
+    "wind", "noise", "filled", "phase"))
+
 # --- the wake frame: slow state (Re u, Im u, b) <-> (a, q, Γ) and complex amplitudes ------------
 
 
