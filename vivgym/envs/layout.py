@@ -18,7 +18,10 @@ their data, in the spirit of gymnax's ``EnvParams``/``EnvState``:
 - the wake-frame conversions of the slow state (:func:`wake_polar`, :func:`wake_from_polar`,
   :func:`wake_amplitudes`, :func:`amplitudes_polar`).
 
-The named tuples hold arrays only, so numba takes them as kernel arguments (fields by name).
+The named tuples hold arrays only; the kernels take them as plain tuples of the same arrays
+and read their fields by the index constants below (``PLANT_*``, ``DESIGN_*``, ``SLOW_*``,
+``OUT_*``, ``TABLE_*``, derived from the classes' fields), which numba passes at the cost of
+positional arrays.
 The ROM parameter vector's layout (``HEAD``, ``P_*``, ``A_*``) is defined in
 :mod:`vivgym.physics.rom`, the slow-flow coefficient vector's (``SLOW_HEAD``, ``K_*``) in
 :mod:`vivgym.physics.slowflow`.
