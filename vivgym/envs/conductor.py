@@ -18,6 +18,7 @@ from vivgym.envs.spaces import observation_space
 
 __all__ = ["ConductorVIVEnv", "ConductorVIVSlowFlowEnv", "step_info"]
 
+
 def step_info(engine: Engine, i: int, terms: bool = False) -> dict[str, Any]:
     """The ``info`` of copy ``i``: physical readings and, after a step, the reward terms
     (:meth:`~vivgym.envs.engine.Engine.info`)."""
