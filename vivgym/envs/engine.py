@@ -74,9 +74,8 @@ __all__ = ["BACKENDS", "Engine", "PlanningBatch", "RomEngine", "SlowFlowEngine",
 
 BACKENDS = ("rom", "slowflow")
 
-_FAILURE_TEXT = np.array([FAILURES.get(code, "") for code in range(max(FAILURES) + 1)],
-                         dtype=object)
-"""``info["failure"]`` by status code (Python strings: an object array is the cheapest)."""
+_FAILURE_TEXT = np.array([FAILURES.get(code, "") for code in range(max(FAILURES) + 1)])
+"""``info["failure"]`` by status code."""
 
 
 class Engine:
@@ -329,7 +328,9 @@ class Engine:
             amplitude, omega_s, omega_y = amplitude.copy(), omega_s.copy(), omega_y.copy()
             k, c = k.copy(), c.copy()
         status = p.status[at]
-        failure = _FAILURE_TEXT[status]
+        failure = np.zeros(len(status), dtype=_FAILURE_TEXT.dtype)  # "" (no failure)
+        failed = np.flatnonzero(status)
+        failure[failed] = _FAILURE_TEXT[status[failed]]
         return self._info(amplitude, omega_s, omega_y, k, c, failure,
                           (o.terms[at, TERM_AMPLITUDE], o.terms[at, TERM_EFFORT]) if terms
                           else None)

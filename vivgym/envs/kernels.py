@@ -445,24 +445,6 @@ def _slow_decisions(plant: Plant, design: Design, tables: Tables, slow: SlowStat
     _score(plant, outputs, setup, rows)
 
 
-@numba.njit(cache=True)
-def _settle_task(plant: Plant, slow: SlowState, rows: NDArray, duration: float,
-                 setup: NDArray) -> None:
-    """:func:`_settle_rows` as a task of :func:`slow_settle_parallel` (see
-    :func:`_decision_task`)."""
-    _settle_rows(plant, slow, rows, duration, setup)
-
-
-@numba.njit(cache=True)
-def _decision_task(plant: Plant, design: Design, tables: Tables, slow: SlowState,
-                   outputs: Outputs, action: NDArray, setup: NDArray, lo: int,
-                   hi: int) -> None:
-    """:func:`_slow_decisions` as a task of :func:`slow_decision_parallel`: a called, not
-    inlined, function, as numba's parallel loops can lose writes made through tuple fields in
-    code inlined into their body (seen with named tuples, numba 0.68)."""
-    _slow_decisions(plant, design, tables, slow, outputs, action, setup, lo, hi)
-
-
 # --- batch entry points ------------------------------------------------------------------------
 
 _CHUNK_MIN, _CHUNK_MAX = 32, 256
@@ -596,7 +578,7 @@ def slow_settle_parallel(plant: Plant, slow: SlowState, rows: NDArray, duration:
     count = rows.shape[0]
     for task in numba.prange((count + size - 1) // size):
         lo = task * size
-        _settle_task(plant, slow, rows[lo:min(count, lo + size)], duration, setup)
+        _settle_rows(plant, slow, rows[lo:min(count, lo + size)], duration, setup)
 
 
 @numba.njit(cache=True)
@@ -626,8 +608,8 @@ def slow_decision_parallel(plant: Plant, design: Design, tables: Tables, slow: S
     batch = slow[SLOW_Z].shape[0]
     for task in numba.prange((batch + size - 1) // size):
         lo = task * size
-        _decision_task(plant, design, tables, slow, outputs, action, setup, lo,
-                       min(batch, lo + size))
+        _slow_decisions(plant, design, tables, slow, outputs, action, setup, lo,
+                        min(batch, lo + size))
 
 
 @numba.njit(cache=True)
