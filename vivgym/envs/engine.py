@@ -132,6 +132,8 @@ class Engine:
         self.outputs = Outputs.empty(batch)
         self.tables = Tables.steady(cfg.episode_steps + 1, batch)
         self._all = np.arange(batch)
+        self._full = cfg.observation == "full"
+        self._obs_size = 2 + mapping.action_size + (4 if self._full else 0)
         self._flatten()
         decision = decision_params(cfg, structural=self.structural_damping,
                                    stall_gain=self.stall_gain, lift_gain=self.lift_gain,
@@ -255,14 +257,11 @@ class Engine:
     def observation(self) -> NDArray[np.float32]:
         """Observations of every copy, shape ``(B, obs_dim)`` (layout:
         :mod:`vivgym.envs.spaces`)."""
-        obs = np.empty((self.batch, self._obs_size()), dtype=np.float32)
+        obs = np.empty((self.batch, self._obs_size), dtype=np.float32)
         kernels.observe_sensors(self._kp, self._ko, self._kt, obs, self._setup)
-        if self.config.observation == "full":
+        if self._full:
             self._observe_slow(obs, slice(None))
         return obs
-
-    def _obs_size(self) -> int:
-        return 2 + self.mapping.action_size + (4 if self.config.observation == "full" else 0)
 
     def _observe_slow(self, obs: NDArray, rows: slice | NDArray) -> None:
         """The ``full`` observation's slow-state columns of copies ``rows`` into ``obs``."""
@@ -290,10 +289,10 @@ class Engine:
         """What a single environment returns of copy ``i``: ``(observation, reward,
         terminated, decisions, info)`` (:meth:`observation`, :meth:`rewards`,
         :meth:`decisions`, :meth:`info`), read in one kernel call."""
-        obs = np.empty((1, self._obs_size()), dtype=np.float32)
+        obs = np.empty((1, self._obs_size), dtype=np.float32)
         values = np.empty(9)
         kernels.report(self._kp, self._ko, self._kt, self._setup, i, obs, values)
-        if self.config.observation == "full":
+        if self._full:
             self._observe_slow(obs, np.array([i]))
         amplitude, omega_s, omega_y, term_a, term_e, status, reward, over, steps = \
             values.tolist()
