@@ -47,6 +47,17 @@ def structural_mode(params: RomParameters, near: float) -> tuple[float, NDArray[
     return float(omega[j]), mode[1:] / mode[0]
 
 
+# --- The structural mode of a ROM parameter vector, for retuned absorbers --------------------
+#
+# With unit cable amplitude the suspended masses move by φ_p = k_p Y_p/(k_p − α2p ω²), and the
+# frequency equation of the (n+1)-DOF structure is, in λ = ω²,
+#     f(λ) = K − M λ − Σ_p k_p Y_p² λ/(λ_p − λ) = 0,       λ_p = k_p/α2p,
+# with f' = −M − Σ k_p Y_p² λ_p/(λ_p − λ)² < 0: between consecutive distinct poles λ_p (and
+# below the first, above the last) f falls from +∞ to −∞, so each interval holds exactly one
+# mode that moves the cable. A mode is therefore followed through any retuning by the index of
+# its interval (its "branch"), never lost to a neighbour.
+
+
 @numba.njit(cache=True)
 def _distinct_poles(p: NDArray, out: NDArray) -> int:
     """Sorted distinct poles ``λ_p`` of absorbers that couple to the mode; returns their count."""
