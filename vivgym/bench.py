@@ -242,7 +242,7 @@ def profile_vector_env(copies: int = 1024, seed: int = 0) -> dict[str, float | i
     """Where the time of a slow-flow vector env step goes, per step with random actions for
     every copy (one run, best of several repeats of each part).
 
-    ``decisions_ms``: the compiled decision of every copy (``engine._decide``); ``step_ms``: a
+    ``decisions_ms``: the engine's decision of every copy (``Engine.step``); ``step_ms``: a
     whole ``VectorEnv.step`` without resets, ``python_ms`` the difference; ``reset_ms``:
     resetting every copy (wind and noise draws, warm-up), and ``reset_per_step_ms`` that cost
     spread over an episode (``episode_steps + 1`` steps: the copies reset together at the
@@ -265,7 +265,7 @@ def profile_vector_env(copies: int = 1024, seed: int = 0) -> dict[str, float | i
 
     def decisions() -> None:
         for a in actions:
-            engine._decide(a)
+            engine.step(a, vec._rngs)
 
     def steps() -> None:
         for a in actions32:
