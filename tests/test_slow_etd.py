@@ -67,7 +67,7 @@ def test_the_remainders_are_the_slow_flow_less_its_linear_part() -> None:
             z = rng.normal(0.0, [0.05, 0.05, 0.1, 0.1])
             slow_rhs(z, k, out)
             n_ar, n_ai, n_br, n_bi = remainders(z[0], z[1], z[2], z[3], k[2], k[3], k[4],
-                                                 k[5], k[6], k[7])
+                                                 k[5], k[6], k[7], k[10], k[11], k[12])
             linear = complex(-k[1], -k[0]) * complex(z[0], z[1])
             np.testing.assert_allclose([linear.real + n_ar, linear.imag + n_ai, n_br, n_bi],
                                        out, rtol=1e-12, atol=1e-18)

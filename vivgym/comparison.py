@@ -29,12 +29,14 @@ def rom_to_slow_state(x: NDArray, co: SlowFlowCoefficients) -> NDArray:
 
 
 def slow_flow_frequency(z: NDArray, co: SlowFlowCoefficients) -> float:
-    """Response frequency ``ω̄_s + Im(B'/B)`` of a slow-flow state (the wake's phase rate)."""
+    """Response frequency ``ω̄_s + Im(B'/B)`` of a slow-flow state (the wake's phase rate,
+    with its second-order term ``w(q)`` when the coefficients carry it)."""
     A = z[0] + 1j * z[1]
     B = z[2] + 1j * z[3]
     if not co.wake or B == 0:
         return co.omega_s
-    return float(co.omega_s + (0.5 * co.omega_y * co.F * A / B).imag)
+    return float(co.omega_s + (0.5 * co.omega_y * co.F * A / B).imag
+                 + co.wake_frequency(2.0 * abs(B)))
 
 
 @dataclass(frozen=True)

@@ -20,6 +20,7 @@ Shared linear algebra is in :mod:`vivgym.physics.linalg`. The names below are re
 
 from vivgym.physics.slowflow.coefficients import (
     SLOW_HEAD,
+    WAKE_FORMS,
     SlowFlowCoefficients,
     absorber_amplitude,
     absorber_amplitudes,
@@ -50,6 +51,7 @@ from vivgym.physics.slowflow.structure import branch_frequency, structural_branc
 
 __all__ = [
     "SLOW_HEAD",
+    "WAKE_FORMS",
     "FrequencyResponse",
     "SlowFlowCoefficients",
     "absorber_amplitude",

@@ -37,6 +37,7 @@ from vivgym.physics.slowflow.structure import structural_mode
 
 __all__ = [
     "SLOW_HEAD",
+    "WAKE_FORMS",
     "SlowFlowCoefficients",
     "absorber_amplitude",
     "absorber_amplitudes",
@@ -68,6 +69,13 @@ class SlowFlowCoefficients:
         Van der Pol wake, or fixed harmonic ``B = q0/2`` (sinusoidal lift).
     q0 : float
         Harmonic wake amplitude for sinusoidal lift.
+    second_order_wake : bool
+        Add the wake's second-order Van der Pol frequency term ``i w(|B|) B`` to the wake
+        equation (docs/model.md §7b, :meth:`wake_frequency`); false gives the first-order
+        averaged flow of the module docstring.
+    wake_form : str
+        Form of ``w`` (:data:`WAKE_FORMS`): ``"limit_cycle"`` (default), ``"steady"`` or
+        ``"free"``.
     """
 
     omega_y: float
@@ -83,6 +91,8 @@ class SlowFlowCoefficients:
     wake_ratio: float
     wake: bool
     q0: float
+    second_order_wake: bool = True
+    wake_form: str = "limit_cycle"
 
     @property
     def damping(self) -> float:
@@ -119,8 +129,44 @@ class SlowFlowCoefficients:
         out = np.empty(SLOW_HEAD)
         pack_slow_vector(self.omega_y, self.omega_s, self.modal_mass, self.damping,
                          self.kappa_eff, self.lift_gain, self.G, self.C_L0 ** 2,
-                         4.0 * self.wake_ratio, self.F, 1.0 if self.wake else 0.0, self.q0, out)
+                         4.0 * self.wake_ratio, self.F, 1.0 if self.wake else 0.0, self.q0,
+                         self._wake_code, out)
         return out
+
+    @property
+    def _wake_code(self) -> float:
+        if not self.second_order_wake:
+            return 0.0
+        try:
+            return WAKE_FORMS[self.wake_form]
+        except KeyError:
+            raise ValueError(f"wake_form: must be one of {sorted(WAKE_FORMS)}, got "
+                             f"{self.wake_form!r}") from None
+
+    @property
+    def first_order(self) -> SlowFlowCoefficients:
+        """The same coefficients with the second-order wake frequency term switched off."""
+        return dataclasses.replace(self, second_order_wake=False)
+
+    def wake_frequency(self, q: ArrayLike, omega_s: ArrayLike | None = None
+                       ) -> NDArray[np.float64]:
+        """``w(q)``: the wake's second-order Van der Pol phase rate at wake amplitude
+        ``q = 2|B|`` in the form :attr:`wake_form` (:data:`WAKE_FORMS`; all give
+        ``−ω̄_s (G C_L0²)²/16`` on the free limit cycle ``q² = C_L0²/r``); zero when
+        :attr:`second_order_wake` is off or with sinusoidal lift. ``omega_s`` overrides
+        ``ω̄_s`` (it may be an array). See docs/model.md §7b."""
+        q2 = np.asarray(q, dtype=float) ** 2
+        code = self._wake_code
+        if code == 0.0 or not self.wake:
+            return np.zeros_like(q2)
+        ws = self.omega_s if omega_s is None else np.asarray(omega_s, dtype=float)
+        e2 = ws * (self.G * self.C_L0 ** 2) ** 2
+        s = self.wake_ratio * q2 / self.C_L0 ** 2
+        if code == 1.0:
+            return -e2 / 16.0 + 0.0 * s
+        if code == 2.0:
+            return -e2 * s * s / 16.0
+        return -e2 * (0.125 - 0.5 * s + 7.0 * s * s / 16.0)
 
     def wake_gain(self, q: ArrayLike) -> NDArray[np.float64]:
         """``g(q) = (ω̄_s G/2)(C_L0² − r q²)``: net growth rate of the wake amplitude."""
@@ -128,8 +174,8 @@ class SlowFlowCoefficients:
         return 0.5 * self.omega_s * self.G * (self.C_L0 ** 2 - self.wake_ratio * q * q)
 
 
-def slow_flow_coefficients(params: RomParameters, omega_y: float,
-                           q0: float = 0.0) -> SlowFlowCoefficients:
+def slow_flow_coefficients(params: RomParameters, omega_y: float, q0: float = 0.0, *,
+                           second_order_wake: bool = True) -> SlowFlowCoefficients:
     """Slow-flow coefficients of the ROM ``params`` about its mode nearest ``omega_y``.
 
     Parameters
@@ -141,6 +187,8 @@ def slow_flow_coefficients(params: RomParameters, omega_y: float,
         The basis frequency (selects the mode).
     q0 : float
         Harmonic wake amplitude (used when ``params.wake`` is false).
+    second_order_wake : bool
+        Include the wake's second-order Van der Pol frequency term (default).
     """
     omega, _ = structural_mode(params, omega_y)
     mass, absorber_damping, kappa_eff = modal_sums(params.vector, omega)
@@ -160,21 +208,36 @@ def slow_flow_coefficients(params: RomParameters, omega_y: float,
         wake_ratio=params.wake_ratio,
         wake=params.wake,
         q0=float(q0),
+        second_order_wake=bool(second_order_wake),
     )
 
 
-SLOW_HEAD = 10
+SLOW_HEAD = 13
 """Length of the slow-flow coefficient vector: 0 Δ, 1 D = d/2m, 2 3κ_eff/(2ω_y m), 3 c,
-4 ω̄_s G/2, 5 C_L0², 6 4r, 7 ω_y F̄/2, 8 wake on (1/0), 9 q0/2."""
+4 ω̄_s G/2, 5 C_L0², 6 4r, 7 ω_y F̄/2, 8 wake on (1/0), 9 q0/2, and the wake's second-order
+phase rate ``w(b) = k10 + k11 b² + k12 b⁴`` (``b = |B|``): 10 −ω̄_s G² C_L0⁴/8,
+11 2 ω̄_s G² r C_L0², 12 −7 ω̄_s G² r² for the free-transient form; the default limit-cycle
+form has only 10 = −ω̄_s (G C_L0²)²/16; all three are 0 in the first-order flow
+(:data:`WAKE_FORMS`, docs/model.md §7b)."""
+
+WAKE_FORMS = {"limit_cycle": 1.0, "steady": 2.0, "free": 3.0}
+"""Forms of the wake's second-order phase rate ``w`` (code passed to
+:func:`pack_slow_vector`), with ``s = r q²/C_L0²`` (1 on the free limit cycle) and
+``ε = G C_L0²``: ``limit_cycle`` ``w = −ω̄_s ε²/16``; ``steady`` ``w = −ω̄_s ε² s²/16`` (exact to
+second order at relative equilibria, up to ``O(ν/ω̄_s)``); ``free`` Nayfeh's
+``w = −ω̄_s ε² (1/8 − s/2 + 7s²/16)`` (free transients of the uncoupled wake)."""
 
 
 @numba.njit(cache=True)
 def pack_slow_vector(omega_y: float, omega_s: float, modal_mass: float, damping: float,
                      kappa_eff: float, lift_gain: float, G: float, C_L0_sq: float,
-                     four_r: float, F: float, wake: float, q0: float, out: NDArray) -> None:
+                     four_r: float, F: float, wake: float, q0: float, second_order: float,
+                     out: NDArray) -> None:
     """Write the coefficient vector of :func:`slow_rhs` (layout :data:`SLOW_HEAD`) into ``out``
     from the physical coefficients (``m``, ``d``, ``κ_eff``, ``f_L b1`` …, see
-    :class:`SlowFlowCoefficients`)."""
+    :class:`SlowFlowCoefficients`); ``second_order`` selects the wake's second-order
+    frequency term (entries 10–12): 0 none (first-order flow), 1 the limit-cycle shift (the
+    default), 2 the steady form, 3 the free-transient form (:data:`WAKE_FORMS`)."""
     out[0] = omega_s - omega_y
     out[1] = damping / (2.0 * modal_mass)
     out[2] = 3.0 * kappa_eff / (2.0 * omega_y * modal_mass)
@@ -185,6 +248,19 @@ def pack_slow_vector(omega_y: float, omega_s: float, modal_mass: float, damping:
     out[7] = 0.5 * omega_y * F
     out[8] = wake
     out[9] = 0.5 * q0
+    # the wake's second-order phase rate w(b) = k10 + k11 b² + k12 b⁴ (docs/model.md §7b)
+    e2w = omega_s * G * G * wake  # ω̄_s G², times C_L0⁴ (1/16 − …) below
+    out[10] = 0.0
+    out[11] = 0.0
+    out[12] = 0.0
+    if second_order == 1.0:  # limit cycle: −ω̄_s (G C_L0²)²/16
+        out[10] = -e2w * C_L0_sq * C_L0_sq / 16.0
+    elif second_order == 2.0:  # steady (relative equilibria): −ω̄_s ε² s²/16 = −ω̄_s G² r² b⁴
+        out[12] = -e2w * four_r * four_r / 16.0
+    elif second_order == 3.0:  # free transient (Nayfeh): −ω̄_s ε² (1/8 − s/2 + 7 s²/16)
+        out[10] = -e2w * C_L0_sq * C_L0_sq / 8.0
+        out[11] = 0.5 * e2w * four_r * C_L0_sq
+        out[12] = -7.0 / 16.0 * e2w * four_r * four_r
 
 
 @numba.njit(cache=True)
@@ -228,9 +304,12 @@ def modal_sums(p: NDArray, omega: float) -> tuple[float, float, float]:
 
 
 @numba.njit(cache=True)
-def slow_vector_from_rom(p: NDArray, omega_y: float, q0: float, out: NDArray) -> None:
+def slow_vector_from_rom(p: NDArray, omega_y: float, q0: float, out: NDArray,
+                         second_order: float = 1.0) -> None:
     """The slow-flow coefficient vector of ROM parameters ``p`` about its mode at ``omega_y``
-    (what :func:`slow_flow_coefficients` gives, as a compiled kernel for the environments)."""
+    (what :func:`slow_flow_coefficients` gives, as a compiled kernel for the environments;
+    ``second_order``: the code of :func:`pack_slow_vector`, 1 the limit-cycle wake shift,
+    0 the first-order flow)."""
     mass, absorber_damping, kappa_eff = modal_sums(p, omega_y)
     pack_slow_vector(omega_y, p[5], mass, p[1] + absorber_damping, kappa_eff, p[4], p[6], p[7],
-                     p[8], p[9], p[10], q0, out)
+                     p[8], p[9], p[10], q0, second_order, out)

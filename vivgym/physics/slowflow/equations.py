@@ -25,8 +25,10 @@ __all__ = [
 def slow_rhs(z: NDArray, k: NDArray, out: NDArray) -> None:
     """Rotating-frame slow flow ``z' = f(z)``, ``z = (Re Ã, Im Ã, Re B, Im B)``, into ``out``.
 
-    ``Ã' = (−iΔ − D + i k2 |Ã|²) Ã − i c B`` and ``B' = k4 (C_L0² − 4r |B|²) B + k7 Ã``
-    (``B = q0/2`` fixed with sinusoidal lift). No singularity at ``a = 0``.
+    ``Ã' = (−iΔ − D + i k2 |Ã|²) Ã − i c B`` and
+    ``B' = (k4 (C_L0² − 4r |B|²) + i w(|B|)) B + k7 Ã`` with the wake's second-order phase
+    rate ``w(b) = k10 + k11 b² + k12 b⁴`` (zero in the first-order flow; ``B = q0/2`` fixed
+    with sinusoidal lift). No singularity at ``a = 0``.
     """
     ar, ai = z[0], z[1]
     if k[8] > 0.0:
@@ -38,9 +40,11 @@ def slow_rhs(z: NDArray, k: NDArray, out: NDArray) -> None:
     out[0] = -k[1] * ar - rot * ai + k[3] * bi
     out[1] = -k[1] * ai + rot * ar - k[3] * br
     if k[8] > 0.0:
-        gain = k[4] * (k[5] - k[6] * (br * br + bi * bi))
-        out[2] = gain * br + k[7] * ar
-        out[3] = gain * bi + k[7] * ai
+        b2 = br * br + bi * bi
+        gain = k[4] * (k[5] - k[6] * b2)
+        turn = k[10] + (k[11] + k[12] * b2) * b2  # second-order wake phase rate w(|B|)
+        out[2] = gain * br - turn * bi + k[7] * ar
+        out[3] = gain * bi + turn * br + k[7] * ai
     else:
         out[2] = 0.0
         out[3] = 0.0
@@ -53,12 +57,13 @@ def wake_frame_rhs(z: NDArray, k: NDArray, out: NDArray) -> None:
 
     The common phase is factored out, so steady states are fixed points (adaptive steps grow
     without bound near them) and ``a = 0`` is regular; ``b = 0`` is not (use
-    :func:`slow_rhs` there). With ``φ' = k7 Im u / b``:
+    :func:`slow_rhs` there). With ``φ' = k7 Im u / b + w(b)`` (``w`` as in :func:`slow_rhs`):
     ``u' = (−iΔ − D + i k2 |u|² − iφ') u − i c b``, ``b' = k4 (C_L0² − 4r b²) b + k7 Re u``.
     Wake model only.
     """
     ur, ui, b = z[0], z[1], z[2]
-    phase_rate = k[7] * ui / b
+    b2 = b * b
+    phase_rate = k[7] * ui / b + k[10] + (k[11] + k[12] * b2) * b2
     rot = -k[0] + k[2] * (ur * ur + ui * ui) - phase_rate
     out[0] = -k[1] * ur - rot * ui
     out[1] = -k[1] * ui + rot * ur - k[3] * b
@@ -88,7 +93,7 @@ def polar_rhs(state: ArrayLike, co: SlowFlowCoefficients) -> NDArray[np.float64]
     da = -co.decay * a + c * q * np.sin(gamma)
     if co.wake:
         dq = co.wake_gain(q) * q + half_f * a * np.cos(gamma)
-        dphi = -half_f * (a / q) * np.sin(gamma)
+        dphi = -half_f * (a / q) * np.sin(gamma) + co.wake_frequency(q)
     else:
         dq = np.zeros_like(q)
         dphi = np.zeros_like(q)
@@ -120,8 +125,12 @@ def polar_jacobian(state: ArrayLike, co: SlowFlowCoefficients) -> NDArray[np.flo
 def wake_frame_jacobian(z: NDArray, k: NDArray, jac: NDArray) -> None:
     """Analytic Jacobian of :func:`~vivgym.physics.slowflow.wake_frame_rhs`."""
     ur, ui, b = z[0], z[1], z[2]
-    rot = -k[0] + k[2] * (ur * ur + ui * ui) - k[7] * ui / b
-    d_ur, d_ui, d_b = 2.0 * k[2] * ur, 2.0 * k[2] * ui - k[7] / b, k[7] * ui / (b * b)
+    b2 = b * b
+    turn = k[10] + (k[11] + k[12] * b2) * b2
+    d_turn = (2.0 * k[11] + 4.0 * k[12] * b2) * b  # w'(b)
+    rot = -k[0] + k[2] * (ur * ur + ui * ui) - k[7] * ui / b - turn
+    d_ur, d_ui = 2.0 * k[2] * ur, 2.0 * k[2] * ui - k[7] / b
+    d_b = k[7] * ui / b2 - d_turn
     jac[0, 0] = -k[1] - d_ur * ui
     jac[0, 1] = -rot - d_ui * ui
     jac[0, 2] = -d_b * ui

@@ -4,7 +4,8 @@ Between two decisions the slow flow's coefficients are constant. In the rotating
 (``Ã``, ``B``, see :mod:`vivgym.physics.slowflow`) its stiffest, fastest part is linear and
 diagonal: the cable amplitude turns at the detuning and decays,
 ``Ã' = L Ã + N_A``, ``L = −D − iΔ``, with the small remainder
-``N_A = i k2 |Ã|² Ã − i c B``; the wake obeys ``B' = N_B = k4 (C_L0² − 4r|B|²) B + k7 Ã``.
+``N_A = i k2 |Ã|² Ã − i c B``; the wake obeys
+``B' = N_B = (k4 (C_L0² − 4r|B|²) + i w(|B|)) B + k7 Ã`` (``w``: its second-order phase rate).
 Cox and Matthews' fourth-order exponential Runge–Kutta method (ETDRK4; Kassam and Trefethen,
 SIAM J. Sci. Comput. 26, 2005) integrates ``Ã`` with the exact exponential of ``L`` and ``B``
 with the classical Runge–Kutta weights (the same scheme with ``L = 0``). The beat of a detuned
@@ -12,10 +13,11 @@ cable, which an ordinary integrator must follow turn by turn at its full amplitu
 exact; only the much smaller nonlinear and coupling terms are sampled.
 
 Steps are equal within a call. Their number follows the fastest turning rate of the flow,
-``ν = |Δ| + 3 k2 a² + 2 k7 a/b`` (``a = |Ã|``, ``b = |B|``: the beat and the amplitude-dependent
-turning rates), so that each step turns the state by at most ``step_phase`` radians, and the
-wake's local relaxation rate ``k4 max(2 C_L0², |C_L0² − 12 r b²|)``, so that its product with
-the step stays below :data:`WAKE_STEP`:
+``ν = |Δ| + 3 k2 a² + 2 k7 a/b + |w(b)|`` (``a = |Ã|``, ``b = |B|``: the beat and the
+amplitude-dependent turning rates), so that each step turns the state by at most
+``step_phase`` radians, and the wake's local relaxation rate
+``k4 max(2 C_L0², |C_L0² − 12 r b²|)``, so that its product with the step stays below
+:data:`WAKE_STEP`:
 ``n = ⌈duration · max(ν/step_phase, relaxation/WAKE_STEP)⌉``. The rates are evaluated at both
 ends; if the end state asks for more than 25 % more steps, the call is repeated from its start
 with those steps.
@@ -118,7 +120,8 @@ def _rates(ar: float, ai: float, br: float, bi: float, k: NDArray) -> tuple[floa
     b2 = br * br + bi * bi
     a = math.sqrt(a2)
     b = math.sqrt(b2)
-    turning = abs(k[0]) + 3.0 * k[2] * a2 + (2.0 * k[7] * a / b if b > 0.0 else 0.0)
+    turning = (abs(k[0]) + 3.0 * k[2] * a2 + (2.0 * k[7] * a / b if b > 0.0 else 0.0)
+               + abs(k[10] + (k[11] + k[12] * b2) * b2))
     relaxation = k[4] * max(2.0 * k[5], abs(k[5] - 3.0 * k[6] * b2))
     return turning, relaxation
 
@@ -137,17 +140,22 @@ def etd_step_count(ar: float, ai: float, br: float, bi: float, k: NDArray, durat
 
 @numba.njit(cache=True, inline="always")
 def remainders(ar: float, ai: float, br: float, bi: float, k2: float, c: float, g: float,
-                cl: float, r4: float, k7: float) -> tuple[float, float, float, float]:
+                cl: float, r4: float, k7: float, w0: float, w2: float, w4: float
+                ) -> tuple[float, float, float, float]:
     """``(N_A, N_B)`` as real and imaginary parts (module docstring): the right-hand side of
     :func:`~vivgym.physics.slowflow.slow_rhs` less its linear part ``(−D − iΔ) Ã``, written
-    over scalars for the step's inner loop (``tests/test_slow_etd.py`` holds the two equal)."""
+    over scalars for the step's inner loop (``tests/test_slow_etd.py`` holds the two equal).
+    ``w0, w2, w4`` are the wake's second-order phase rate ``w = w0 + w2 |B|² + w4 |B|⁴``
+    (``k10 … k12``)."""
     a2 = ar * ar + ai * ai
     b2 = br * br + bi * bi
     w = g * (cl - r4 * b2)
-    return (c * bi - k2 * a2 * ai, k2 * a2 * ar - c * br, w * br + k7 * ar, w * bi + k7 * ai)
+    t = w0 + (w2 + w4 * b2) * b2
+    return (c * bi - k2 * a2 * ai, k2 * a2 * ar - c * br, w * br - t * bi + k7 * ar,
+            w * bi + t * br + k7 * ai)
 
 
-STEP_CONSTANTS = 20
+STEP_CONSTANTS = 23
 """Length of a step's constants (:func:`_step_constants`)."""
 
 
@@ -155,7 +163,7 @@ STEP_CONSTANTS = 20
 def _step_constants(k: NDArray, duration: float, n: int, out: NDArray, j: int) -> None:
     """Constants of ``n`` equal steps over ``duration`` with coefficients ``k``, into column
     ``j`` of ``out`` (shape ``(STEP_CONSTANTS, lanes)``): the ETDRK4 coefficients scaled by
-    the step, then ``k2, c, k4, C_L0², 4r, k7``, ``h/2``, ``h/6``."""
+    the step, then ``k2, c, k4, C_L0², 4r, k7``, ``h/2``, ``h/6``, ``k10, k11, k12``."""
     h = duration / n
     e, e2, q, f1, f2, f3 = etd_coefficients(complex(-k[1], -k[0]) * h)
     out[0, j], out[1, j], out[2, j], out[3, j] = e.real, e.imag, e2.real, e2.imag
@@ -166,6 +174,7 @@ def _step_constants(k: NDArray, duration: float, n: int, out: NDArray, j: int) -
     for m in range(6):
         out[12 + m, j] = k[2 + m]
     out[18, j], out[19, j] = 0.5 * h, h / 6.0
+    out[20, j], out[21, j], out[22, j] = k[10], k[11], k[12]
 
 
 @numba.njit(cache=True, inline="always")
@@ -176,26 +185,27 @@ def _step(ar: float, ai: float, br: float, bi: float, c: NDArray, j: int
     f1r, f1i, f2r, f2i, f3r, f3i = c[6, j], c[7, j], c[8, j], c[9, j], c[10, j], c[11, j]
     k2, cc, g, cl, r4, k7 = c[12, j], c[13, j], c[14, j], c[15, j], c[16, j], c[17, j]
     half, sixth = c[18, j], c[19, j]
-    n0r, n0i, m0r, m0i = remainders(ar, ai, br, bi, k2, cc, g, cl, r4, k7)
+    w0, w2, w4 = c[20, j], c[21, j], c[22, j]
+    n0r, n0i, m0r, m0i = remainders(ar, ai, br, bi, k2, cc, g, cl, r4, k7, w0, w2, w4)
     xr = e2r * ar - e2i * ai
     xi = e2r * ai + e2i * ar
     s1r = xr + qr * n0r - qi * n0i
     s1i = xi + qr * n0i + qi * n0r
     t1r = br + half * m0r
     t1i = bi + half * m0i
-    n1r, n1i, m1r, m1i = remainders(s1r, s1i, t1r, t1i, k2, cc, g, cl, r4, k7)
+    n1r, n1i, m1r, m1i = remainders(s1r, s1i, t1r, t1i, k2, cc, g, cl, r4, k7, w0, w2, w4)
     s2r = xr + qr * n1r - qi * n1i
     s2i = xi + qr * n1i + qi * n1r
     t2r = br + half * m1r
     t2i = bi + half * m1i
-    n2r, n2i, m2r, m2i = remainders(s2r, s2i, t2r, t2i, k2, cc, g, cl, r4, k7)
+    n2r, n2i, m2r, m2i = remainders(s2r, s2i, t2r, t2i, k2, cc, g, cl, r4, k7, w0, w2, w4)
     dr = 2.0 * n2r - n0r
     di = 2.0 * n2i - n0i
     s3r = e2r * s1r - e2i * s1i + qr * dr - qi * di
     s3i = e2r * s1i + e2i * s1r + qr * di + qi * dr
     t3r = t1r + half * (2.0 * m2r - m0r)
     t3i = t1i + half * (2.0 * m2i - m0i)
-    n3r, n3i, m3r, m3i = remainders(s3r, s3i, t3r, t3i, k2, cc, g, cl, r4, k7)
+    n3r, n3i, m3r, m3i = remainders(s3r, s3i, t3r, t3i, k2, cc, g, cl, r4, k7, w0, w2, w4)
     sr = n1r + n2r
     si = n1i + n2i
     new_r = (er * ar - ei * ai + f1r * n0r - f1i * n0i + f2r * sr - f2i * si

@@ -2,13 +2,16 @@
 
 Steady states of the rotating-frame slow flow (:mod:`vivgym.physics.slowflow`) are
 relative equilibria: ``Ã`` and ``B`` rotate together at a slow rate ``ν`` (the cable responds
-at ``ω̄_s + ν``). With ``ρ = B/Ã`` the wake equation gives ``ρ = (ω_y F̄/2)/(iν − g(q))`` and the
-cable equation splits into ``Im ρ = D/c`` (``D = d/2m``) and ``Δ = −ν + β a² − c Re ρ``
-(``β = 3κ_eff/(8 ω_y m)``). The first is a circle in the ``(ν, g)`` plane,
+at ``ω̄_s + ν``). With ``ρ = B/Ã`` the wake equation gives
+``ρ = (ω_y F̄/2)/(i(ν − w(q)) − g(q))`` (``w``: the wake's second-order phase rate, zero in the
+first-order flow) and the cable equation splits into ``Im ρ = D/c`` (``D = d/2m``) and
+``Δ = −ν + β a² − c Re ρ`` (``β = 3κ_eff/(8 ω_y m)``). The first is a circle in the
+``(ν − w, g)`` plane,
 
-    ν = ν_m (1 − cos t)/2,   g = −(ν_m/2) sin t,   ν_m = −(ω_y F̄/2) c/D,   t ∈ (0, 2π),
+    ν − w = ν_m (1 − cos t)/2,   g = −(ν_m/2) sin t,   ν_m = −(ω_y F̄/2) c/D,   t ∈ (0, 2π),
 
-and each point of it gives ``q`` from ``g(q)``, ``a = q/|ρ|`` and the detuning ``Δ`` explicitly:
+and each point of it gives ``q`` from ``g(q)``, then ``w(q)`` and ``ν``, ``a = q/|ρ|`` and the
+detuning ``Δ`` explicitly:
 the whole frequency-response curve, every branch and fold, is the image of one circle, with no
 root finding (this is the paper's ``G1(a, q) = 0`` of Eq. 44 solved in closed form). ``t → 0``
 and ``t → 2π`` are the small-amplitude tails ``σ → ±∞``; where ``g`` would exceed the wake's
@@ -84,7 +87,8 @@ def trivial_stability(co: SlowFlowCoefficients) -> bool:
     if not co.wake:
         return False  # a harmonic lift never lets the cable rest
     matrix = np.array([[-1j * co.detuning - co.decay, -1j * co.coupling],
-                       [0.5 * co.omega_y * co.F, co.wake_gain(0.0)]], dtype=complex)
+                       [0.5 * co.omega_y * co.F,
+                        co.wake_gain(0.0) + 1j * co.wake_frequency(0.0)]], dtype=complex)
     return bool(np.all(np.linalg.eigvals(matrix).real < 0.0))
 
 
@@ -95,13 +99,16 @@ def _wake_points(co: SlowFlowCoefficients, t: NDArray, iterations: int = 6
     for _ in range(iterations):
         decay = (co.damping_fixed + co.stall_gain / omega_s) / (2.0 * co.modal_mass)
         nu_m = -half_f * co.coupling / decay
-        nu = nu_m * 0.5 * (1.0 - np.cos(t))
+        # the circle is in (ν − w(q), g): the wake's own phase rate w shifts it along ν
+        nu_rel = nu_m * 0.5 * (1.0 - np.cos(t))
         g = -0.5 * nu_m * np.sin(t)
         growth = 0.5 * omega_s * co.G
         with np.errstate(invalid="ignore", divide="ignore"):
             q2 = (co.C_L0 ** 2 - g / growth) / co.wake_ratio
             q = np.sqrt(q2)
-            norm = g * g + nu * nu
+            w = co.wake_frequency(q, omega_s)
+            nu = nu_rel + w
+            norm = g * g + nu_rel * nu_rel
             rho_abs = half_f / np.sqrt(norm)
             a = q / rho_abs
             re_rho = -half_f * g / norm
@@ -109,7 +116,7 @@ def _wake_points(co: SlowFlowCoefficients, t: NDArray, iterations: int = 6
         omega_s = co.omega_y + np.where(np.isfinite(delta), delta, 0.0)
     with np.errstate(invalid="ignore"):
         # Γ is the phase of ρ = B/Ã
-        gamma = np.angle(half_f / (1j * nu - g))
+        gamma = np.angle(half_f / (1j * nu_rel - g))
     return delta, a, q, gamma, omega_s + nu, omega_s
 
 
