@@ -4,10 +4,15 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 from pathlib import Path
 
 from vivgym.comparison import compare
 from vivgym.config import load_parameter_set
+from vivgym.physics.basis import modal_basis
+from vivgym.physics.rom import rom_parameters
+from vivgym.physics.slowflow import slow_flow_coefficients
+from vivgym.physics.slowflow.validity import slow_flow_validity
 from vivgym.plotting import plot_comparison
 
 __all__ = ["add_parser"]
@@ -17,6 +22,15 @@ def _run(args: argparse.Namespace) -> int:
     parameter_set = load_parameter_set(args.config)
     result = compare(parameter_set.system, args.sigma, duration=args.duration)
     summary = result.summary()
+    system = parameter_set.system
+    basis = modal_basis(system)
+    omega_s = system.shedding_frequency(basis.omega, args.sigma)
+    co = slow_flow_coefficients(rom_parameters(system, basis, omega_s), basis.omega,
+                                q0=system.physical().lift.q0)
+    validity = slow_flow_validity(co, result.slow_amplitude_y)
+    summary["validity"] = validity
+    if validity["warning"]:
+        print(f"warning: {validity['warning']}", file=sys.stderr)
     if args.plot:
         plot_comparison(result, Path(args.plot), title=parameter_set.name)
     if args.json:
@@ -30,6 +44,10 @@ def _run(args: argparse.Namespace) -> int:
                       ("frequency", "frequency")):
         rel = diff["amplitude_y" if key == "amplitude_midspan" else key]
         print(f"  {name:10s} {rom[key]:12.6g} {slow[key]:12.6g} {rel:+11.2e}")
+    print(f"  slow-flow validity: largest slow rate / ω_y = {validity['measure']:.3g} "
+          f"({validity['limiting']}; trusted up to {validity['threshold']:g})")
+    if validity["warning"]:
+        print(f"  WARNING: {validity['warning']}")
     if args.plot:
         print(f"  plot: {args.plot}")
     return 0

@@ -4,12 +4,16 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 from pathlib import Path
 
 import numpy as np
 
 from vivgym.config import load_parameter_set
 from vivgym.curves import curve_for, curve_points
+from vivgym.physics.rom import rom_parameters
+from vivgym.physics.slowflow import slow_flow_coefficients
+from vivgym.physics.slowflow.validity import slow_flow_validity
 from vivgym.plotting import plot_curves
 
 __all__ = ["add_parser"]
@@ -26,14 +30,21 @@ def _run(args: argparse.Namespace) -> int:
     curve, basis = curve_for(system, (lo, hi))
     eps2 = system.scaling.epsilon ** 2
     points = curve_points(curve, basis, eps2)
+    co = slow_flow_coefficients(rom_parameters(system, basis, basis.omega), basis.omega,
+                                q0=system.physical().lift.q0)
+    nontrivial = curve.branch > 0
+    peak = float(curve.a[nontrivial].max()) if nontrivial.any() else None
+    validity = slow_flow_validity(co, peak)
+    if validity["warning"]:
+        print(f"warning: {validity['warning']}", file=sys.stderr)
     if args.plot:
         plot_curves([("", curve, eps2, basis.y_midspan)], Path(args.plot),
                     title=parameter_set.name or Path(args.config).stem)
     if args.json:
         print(json.dumps({"config": str(args.config), "omega_y": basis.omega,
-                          "epsilon": system.scaling.epsilon, "points": points}, indent=1))
+                          "epsilon": system.scaling.epsilon, "validity": validity,
+                          "points": points}, indent=1))
         return 0
-    nontrivial = curve.branch > 0
     print(f"{args.config}: ω_y = {basis.omega:.10g}, σ ∈ [{lo:g}, {hi:g}], "
           f"{len(points)} steady states on {len(np.unique(curve.branch))} branches "
           f"(branch 0: trivial), {int(curve.fold.sum())} fold(s)")
@@ -45,6 +56,10 @@ def _run(args: argparse.Namespace) -> int:
               f"{sigma_peak:.4g} ({'stable' if curve.stable[j] else 'unstable'})"
               + ("  -- at the edge of the range: the curve still rises; widen "
                  "--sigma-min/--sigma-max to find the peak" if at_edge else ""))
+    print(f"  slow-flow validity: largest slow rate / ω_y = {validity['measure']:.3g} "
+          f"({validity['limiting']}; trusted up to {validity['threshold']:g})")
+    if validity["warning"]:
+        print(f"  WARNING: {validity['warning']}")
     if args.plot:
         print(f"  plot: {args.plot}")
     return 0
