@@ -134,7 +134,7 @@ def _errors(gammas, sigmas, form: str | None) -> np.ndarray:
 @pytest.mark.slow
 def test_second_order_wake_term_brings_fig8_within_the_issue_bounds() -> None:
     """Fig. 8 set, γ ∈ {0, k/2, k}, σ ∈ [−200, 200] (docs/validation.md): first order worst
-    2.75 %, mean 1.46 %; limit-cycle form 1.34 % / 0.54 %; steady form (default) 1.65 % /
+    2.75 %, mean 1.46 %; limit-cycle form 1.34 % / 0.54 %; steady form 1.65 % /
     0.68 % — its worst case (γ = k, σ = 200) is a cable-side residual growing with γ, which the
     limit-cycle form partly cancels (docs/model.md §7b)."""
     k = np.pi ** 4 / 2.5

@@ -74,7 +74,7 @@ class SlowFlowCoefficients:
         equation (docs/model.md §7b, :meth:`wake_frequency`); false gives the first-order
         averaged flow of the module docstring.
     wake_form : str
-        Form of ``w`` (:data:`WAKE_FORMS`): ``"steady"`` (default), ``"limit_cycle"`` or
+        Form of ``w`` (:data:`WAKE_FORMS`): ``"limit_cycle"`` (default), ``"steady"`` or
         ``"free"``.
     """
 
@@ -92,7 +92,7 @@ class SlowFlowCoefficients:
     wake: bool
     q0: float
     second_order_wake: bool = True
-    wake_form: str = "steady"
+    wake_form: str = "limit_cycle"
 
     @property
     def damping(self) -> float:
@@ -216,8 +216,8 @@ SLOW_HEAD = 13
 """Length of the slow-flow coefficient vector: 0 Δ, 1 D = d/2m, 2 3κ_eff/(2ω_y m), 3 c,
 4 ω̄_s G/2, 5 C_L0², 6 4r, 7 ω_y F̄/2, 8 wake on (1/0), 9 q0/2, and the wake's second-order
 phase rate ``w(b) = k10 + k11 b² + k12 b⁴`` (``b = |B|``): 10 −ω̄_s G² C_L0⁴/8,
-11 2 ω̄_s G² r C_L0², 12 −7 ω̄_s G² r² for the free-transient form; the default steady form
-has only 12 = −ω̄_s G² r², the limit-cycle form only 10 = −ω̄_s (G C_L0²)²/16; all three are 0
+11 2 ω̄_s G² r C_L0², 12 −7 ω̄_s G² r² for the free-transient form; the steady form has only
+12 = −ω̄_s G² r², the default limit-cycle form only 10 = −ω̄_s (G C_L0²)²/16; all three are 0
 in the first-order flow
 (:data:`WAKE_FORMS`, docs/model.md §7b)."""
 
@@ -237,8 +237,8 @@ def pack_slow_vector(omega_y: float, omega_s: float, modal_mass: float, damping:
     """Write the coefficient vector of :func:`slow_rhs` (layout :data:`SLOW_HEAD`) into ``out``
     from the physical coefficients (``m``, ``d``, ``κ_eff``, ``f_L b1`` …, see
     :class:`SlowFlowCoefficients`); ``second_order`` selects the wake's second-order
-    frequency term (entries 10–12): 0 none (first-order flow), 1 the limit-cycle shift, 2 the
-    steady form (the default), 3 the free-transient form (:data:`WAKE_FORMS`)."""
+    frequency term (entries 10–12): 0 none (first-order flow), 1 the limit-cycle shift (the
+    default), 2 the steady form, 3 the free-transient form (:data:`WAKE_FORMS`)."""
     out[0] = omega_s - omega_y
     out[1] = damping / (2.0 * modal_mass)
     out[2] = 3.0 * kappa_eff / (2.0 * omega_y * modal_mass)
@@ -306,10 +306,10 @@ def modal_sums(p: NDArray, omega: float) -> tuple[float, float, float]:
 
 @numba.njit(cache=True)
 def slow_vector_from_rom(p: NDArray, omega_y: float, q0: float, out: NDArray,
-                         second_order: float = 2.0) -> None:
+                         second_order: float = 1.0) -> None:
     """The slow-flow coefficient vector of ROM parameters ``p`` about its mode at ``omega_y``
     (what :func:`slow_flow_coefficients` gives, as a compiled kernel for the environments;
-    ``second_order``: the code of :func:`pack_slow_vector`, 2 the steady wake form as
+    ``second_order``: the code of :func:`pack_slow_vector`, 1 the limit-cycle wake form as
     :class:`SlowFlowCoefficients` by default, 0 the first-order flow)."""
     mass, absorber_damping, kappa_eff = modal_sums(p, omega_y)
     pack_slow_vector(omega_y, p[5], mass, p[1] + absorber_damping, kappa_eff, p[4], p[6], p[7],

@@ -80,7 +80,8 @@ def slow_flow_validity(co: SlowFlowCoefficients, amplitude: float | None = None
         ``backbone``, ``wake_growth``, and at the steady state ``lift_rate`` = ``c q/a``,
         ``feedback_rate`` = ``(ω_y F̄/2) a/q``), ``"c_over_omega"`` and
         ``"feedback_over_omega"`` (``c/ω_y``, ``(ω_y F̄/2)/ω_y``), ``"estimates"`` (the
-        error each term suggests: its ratio, or ``threshold · backbone``), ``"amplitude"``,
+        error each term suggests: its ratio, or ``threshold · backbone``; ``feedback`` is
+        ``(ω_y F̄/2)/ω_y``, amplitude-free), ``"amplitude"``,
         ``"wake_amplitude"``, ``"measure"`` (the largest estimate), ``"limiting"`` (its name),
         ``"threshold"``, ``"valid"`` and ``"warning"`` (empty when valid).
     """
@@ -112,6 +113,11 @@ def slow_flow_validity(co: SlowFlowCoefficients, amplitude: float | None = None
     estimates = {k: v for k, v in ratios.items() if k not in ("backbone", "coupling")}
     estimates["backbone"] = VALIDITY_THRESHOLD * ratios["backbone"]
     estimates["coupling"] = ratios["coupling"]
+    # the wake's forcing coefficient itself, amplitude-free: (ω_y F̄/2)/ω_y = F̄/2, which the
+    # averaging orders as O(ε²) (the paper's F̄ = ε² F*); at a steady state its effect is the
+    # feedback rate above, but a set with F̄/2 = O(1) (Fig. 17) is outside the ordering at any
+    # amplitude
+    estimates["feedback"] = half_f / w
     limiting = max(estimates, key=estimates.get)
     measure = estimates[limiting]
     valid = bool(np.isfinite(measure) and measure <= VALIDITY_THRESHOLD)
