@@ -4,7 +4,7 @@
 PYTHON ?= python3
 TORCH_CPU ?= torch==2.13.0
 
-.PHONY: install install-dev demo quick test test-slow test-ray lint bench
+.PHONY: install install-dev demo quick test test-slow test-ray lint bench clean-cache
 
 install:
 	$(PYTHON) -m pip install --quiet "$(TORCH_CPU)"
@@ -46,3 +46,10 @@ bench: install
 	vivgym bench rom
 	vivgym bench slowflow
 	vivgym bench env
+
+# numba caches compiled kernels beside the sources (__pycache__/*.nbi, *.nbc) and checks only
+# each kernel's own file: after changing a physics module, clear the caches of the kernels that
+# call into it (or all of them) so that none keeps an inlined copy of the old code.
+clean-cache:
+	find vivgym agents -name "*.nbi" -delete
+	find vivgym agents -name "*.nbc" -delete
