@@ -467,3 +467,36 @@ def test_variant_with_one_absorber_and_another_sensor() -> None:
     obs, _ = env.reset(seed=0)
     obs, *_ = env.step(np.array([1.0, 0.0], dtype=np.float32))
     assert np.all(np.isfinite(obs))
+
+
+@pytest.mark.parametrize("bad", [np.array([0.1, 0.2, 0.3, 0.4j]), np.array([True, False] * 2),
+                                 np.array(["0.1"] * 4), np.array([0.1, None, 0.0, 0.0],
+                                                                  dtype=object)])
+def test_actions_must_be_real_numbers(bad: np.ndarray) -> None:
+    env = gym.make(SLOW, episode_steps=3, warmup_time=100.0)
+    env.reset(seed=0)
+    with pytest.raises(ValueError, match="action: expected real numbers"):
+        env.unwrapped.step(bad)
+    vec = gym.make_vec(SLOW, 2, vectorization_mode="vector_entry_point", episode_steps=3,
+                       warmup_time=100.0)
+    vec.reset(seed=0)
+    with pytest.raises(ValueError, match="action: expected real numbers"):
+        vec.step(np.stack([bad, bad]))
+    env.unwrapped.step(np.zeros(4, dtype=np.int64))  # integers are real numbers
+
+
+def test_stepping_after_the_end_of_an_episode_is_an_error() -> None:
+    env = gym.make(SLOW, episode_steps=3, warmup_time=100.0).unwrapped
+    with pytest.raises(gym.error.ResetNeeded):
+        env.step(np.zeros(4, dtype=np.float32))
+    env.reset(seed=0)
+    for _ in range(2):
+        assert not env.step(np.zeros(4, dtype=np.float32))[3]
+    assert env.step(np.zeros(4, dtype=np.float32))[3]  # truncated
+    with pytest.raises(gym.error.ResetNeeded, match="episode has ended"):
+        env.step(np.zeros(4, dtype=np.float32))
+    env.reset(seed=1)
+    env.step(np.zeros(4, dtype=np.float32))
+    vec = gym.make_vec(SLOW, 2, vectorization_mode="vector_entry_point")
+    with pytest.raises(gym.error.ResetNeeded):
+        vec.step(np.zeros((2, 4), dtype=np.float32))

@@ -34,9 +34,13 @@ __all__ = ["ActionMapping", "check_actions"]
 
 
 def check_actions(action: ArrayLike, shape: tuple[int, ...]) -> NDArray[np.float64]:
-    """Validate actions: the exact ``shape``, finite, inside ``[−1, 1]`` (a 1e-6 tolerance for
-    float32 round-off); returns them as float64."""
-    a = np.asarray(action, dtype=np.float64)
+    """Validate actions: real numbers (integer or floating dtype; booleans, complex numbers,
+    strings and objects are refused), the exact ``shape``, finite, inside ``[−1, 1]`` (a 1e-6
+    tolerance for float32 round-off); returns them as float64."""
+    raw = np.asarray(action)
+    if raw.dtype.kind not in "iuf":
+        raise ValueError(f"action: expected real numbers, got an array of dtype {raw.dtype}")
+    a = raw.astype(np.float64, copy=False)
     if a.shape != shape:
         raise ValueError(f"action: expected shape {shape}, got {a.shape}")
     fault = kernels.action_fault(a)

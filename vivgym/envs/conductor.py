@@ -72,7 +72,8 @@ class _ConductorEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
     def step(self, action: NDArray[np.float32]
              ) -> tuple[NDArray[np.float32], float, bool, bool, dict[str, Any]]:
         if self._needs_reset:
-            raise RuntimeError("step: call reset() first")
+            raise gym.error.ResetNeeded(
+                "step: the episode has ended (or never began); call reset() first")
         a = check_actions(action, self._shape)
         engine = self.engine
         engine.step(a[None, :], self._rng_list)
@@ -80,7 +81,9 @@ class _ConductorEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self._history.append(info["amplitude"] / engine.amplitude_scale)
         if self.render_mode == "human":
             self.render()
-        return obs, reward, terminated, decisions >= self.config.episode_steps, info
+        truncated = decisions >= self.config.episode_steps
+        self._needs_reset = bool(terminated or truncated)
+        return obs, reward, terminated, truncated, info
 
     def render(self) -> NDArray[np.uint8] | None:
         if self.render_mode is None:

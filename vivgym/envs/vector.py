@@ -13,6 +13,7 @@ from __future__ import annotations
 
 from typing import Any, ClassVar
 
+import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 from gymnasium.utils import seeding
@@ -85,7 +86,7 @@ class _ConductorVectorEnv(VectorEnv):
     def step(self, actions: NDArray) -> tuple[NDArray, NDArray, NDArray, NDArray,
                                               dict[str, Any]]:
         if not self._started:
-            raise RuntimeError("step: call reset() first")
+            raise gym.error.ResetNeeded("step: call reset() first")
         a = check_actions(actions, self._shape)
         resetting = np.flatnonzero(self._done)
         if len(resetting):
