@@ -26,7 +26,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from vivgym.physics.linalg import expm_batch
-from vivgym.physics.rom.equations import HEAD, cubic_terms, linear_matrix, state_size
+from vivgym.physics.rom.equations import HEAD, P_OMEGA_S, cubic_terms, linear_matrix, state_size
 
 __all__ = [
     "DEFAULT_STEPS_PER_PERIOD",
@@ -49,7 +49,7 @@ def step_size(p: ArrayLike, steps_per_period: int = DEFAULT_STEPS_PER_PERIOD) ->
     see: the response, locked in near ``ω̄_s``.
     """
     p = np.atleast_2d(np.asarray(p, dtype=float))
-    return 2.0 * np.pi / (p[:, 5] * steps_per_period)
+    return 2.0 * np.pi / (p[:, P_OMEGA_S] * steps_per_period)
 
 
 _FAST = {"reassoc", "contract"}  # lets LLVM vectorise sums; keeps NaN/inf semantics

@@ -33,6 +33,24 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from vivgym.physics.rom import HEAD, RomParameters, flow_damping
+from vivgym.physics.rom.equations import (
+    A_C,
+    A_GAMMA,
+    A_INV_ALPHA2,
+    A_K,
+    A_Y,
+    ABSORBER_STRIDE,
+    P_CL0_SQ,
+    P_DAMPING,
+    P_F,
+    P_G,
+    P_INV_MASS,
+    P_KAPPA,
+    P_LIFT,
+    P_OMEGA_S,
+    P_WAKE,
+    P_WAKE_RATIO,
+)
 from vivgym.physics.slowflow.structure import structural_mode
 
 __all__ = [
@@ -285,17 +303,17 @@ def pack_slow_vector(omega_y: float, omega_s: float, modal_mass: float, damping:
 def absorber_amplitude(p: NDArray, j: int, omega: float) -> float:
     """``φ_j = k_j Y_j/(k_j − α2j ω²)``: suspended mass ``j``'s amplitude per unit cable
     amplitude in the structural mode at ``omega`` of ROM parameters ``p`` (0 if ``k_j = 0``)."""
-    base = HEAD + 5 * j
-    k = p[base + 2]
+    base = HEAD + ABSORBER_STRIDE * j
+    k = p[base + A_K]
     if k == 0.0:
         return 0.0
-    return k * p[base + 1] * p[base] / (k * p[base + 1] - omega * omega)
+    return k * p[base + A_INV_ALPHA2] * p[base + A_Y] / (k * p[base + A_INV_ALPHA2] - omega * omega)
 
 
 @numba.njit(cache=True)
 def absorber_amplitudes(p: NDArray, omega: float) -> NDArray:
     """:func:`absorber_amplitude` of every absorber, shape ``(n,)``."""
-    n = (p.shape[0] - HEAD) // 5
+    n = (p.shape[0] - HEAD) // ABSORBER_STRIDE
     out = np.empty(n)
     for j in range(n):
         out[j] = absorber_amplitude(p, j, omega)
@@ -307,17 +325,17 @@ def modal_sums(p: NDArray, omega: float) -> tuple[float, float, float]:
     """Modal mass ``m = M + Σ α2p φ_p²``, absorber damping ``Σ c_p (Y_p − φ_p)²`` and
     ``κ_eff = κ + Σ γ_p (Y_p − φ_p)⁴`` of the structural mode at ``omega`` of ROM parameters
     ``p`` (``φ_p = k_p Y_p/(k_p − α2p ω²)``)."""
-    n = (p.shape[0] - HEAD) // 5
-    mass = 1.0 / p[0]
+    n = (p.shape[0] - HEAD) // ABSORBER_STRIDE
+    mass = 1.0 / p[P_INV_MASS]
     damping = 0.0
-    kappa = p[3]
+    kappa = p[P_KAPPA]
     for j in range(n):
-        base = HEAD + 5 * j
+        base = HEAD + ABSORBER_STRIDE * j
         phi = absorber_amplitude(p, j, omega)
-        rel = p[base] - phi
-        mass += phi * phi / p[base + 1]
-        damping += p[base + 4] * rel * rel
-        kappa += p[base + 3] * rel * rel * rel * rel
+        rel = p[base + A_Y] - phi
+        mass += phi * phi / p[base + A_INV_ALPHA2]
+        damping += p[base + A_C] * rel * rel
+        kappa += p[base + A_GAMMA] * rel * rel * rel * rel
     return mass, damping, kappa
 
 
@@ -329,5 +347,6 @@ def slow_vector_from_rom(p: NDArray, omega_y: float, q0: float, out: NDArray,
     ``second_order``: the code of :func:`pack_slow_vector`, 1 the limit-cycle wake form as
     :class:`SlowFlowCoefficients` by default, 0 the first-order flow)."""
     mass, absorber_damping, kappa_eff = modal_sums(p, omega_y)
-    pack_slow_vector(omega_y, p[5], mass, p[1] + absorber_damping, kappa_eff, p[4], p[6], p[7],
-                     p[8], p[9], p[10], q0, second_order, out)
+    pack_slow_vector(omega_y, p[P_OMEGA_S], mass, p[P_DAMPING] + absorber_damping, kappa_eff,
+                     p[P_LIFT], p[P_G], p[P_CL0_SQ], p[P_WAKE_RATIO], p[P_F], p[P_WAKE], q0,
+                     second_order, out)

@@ -9,7 +9,22 @@ import numba
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from vivgym.physics.slowflow.coefficients import SlowFlowCoefficients
+from vivgym.physics.slowflow.coefficients import (
+    K_BACKBONE,
+    K_CL0_SQ,
+    K_COUPLING,
+    K_DECAY,
+    K_DETUNING,
+    K_FEEDBACK,
+    K_FOUR_R,
+    K_Q0_HALF,
+    K_W0,
+    K_W2,
+    K_W4,
+    K_WAKE,
+    K_WAKE_GAIN,
+    SlowFlowCoefficients,
+)
 
 __all__ = [
     "polar_jacobian",
@@ -31,20 +46,20 @@ def slow_rhs(z: NDArray, k: NDArray, out: NDArray) -> None:
     with sinusoidal lift). No singularity at ``a = 0``.
     """
     ar, ai = z[0], z[1]
-    if k[8] > 0.0:
+    if k[K_WAKE] > 0.0:
         br, bi = z[2], z[3]
     else:
-        br, bi = k[9], 0.0
+        br, bi = k[K_Q0_HALF], 0.0
     a2 = ar * ar + ai * ai
-    rot = -k[0] + k[2] * a2  # imaginary part of the factor multiplying Ã
-    out[0] = -k[1] * ar - rot * ai + k[3] * bi
-    out[1] = -k[1] * ai + rot * ar - k[3] * br
-    if k[8] > 0.0:
+    rot = -k[K_DETUNING] + k[K_BACKBONE] * a2  # imaginary part of the factor multiplying Ã
+    out[0] = -k[K_DECAY] * ar - rot * ai + k[K_COUPLING] * bi
+    out[1] = -k[K_DECAY] * ai + rot * ar - k[K_COUPLING] * br
+    if k[K_WAKE] > 0.0:
         b2 = br * br + bi * bi
-        gain = k[4] * (k[5] - k[6] * b2)
-        turn = k[10] + (k[11] + k[12] * b2) * b2  # second-order wake phase rate w(|B|)
-        out[2] = gain * br - turn * bi + k[7] * ar
-        out[3] = gain * bi + turn * br + k[7] * ai
+        gain = k[K_WAKE_GAIN] * (k[K_CL0_SQ] - k[K_FOUR_R] * b2)
+        turn = k[K_W0] + (k[K_W2] + k[K_W4] * b2) * b2  # second-order wake phase rate w(|B|)
+        out[2] = gain * br - turn * bi + k[K_FEEDBACK] * ar
+        out[3] = gain * bi + turn * br + k[K_FEEDBACK] * ai
     else:
         out[2] = 0.0
         out[3] = 0.0
@@ -63,11 +78,11 @@ def wake_frame_rhs(z: NDArray, k: NDArray, out: NDArray) -> None:
     """
     ur, ui, b = z[0], z[1], z[2]
     b2 = b * b
-    phase_rate = k[7] * ui / b + k[10] + (k[11] + k[12] * b2) * b2
-    rot = -k[0] + k[2] * (ur * ur + ui * ui) - phase_rate
-    out[0] = -k[1] * ur - rot * ui
-    out[1] = -k[1] * ui + rot * ur - k[3] * b
-    out[2] = k[4] * (k[5] - k[6] * b * b) * b + k[7] * ur
+    phase_rate = k[K_FEEDBACK] * ui / b + k[K_W0] + (k[K_W2] + k[K_W4] * b2) * b2
+    rot = -k[K_DETUNING] + k[K_BACKBONE] * (ur * ur + ui * ui) - phase_rate
+    out[0] = -k[K_DECAY] * ur - rot * ui
+    out[1] = -k[K_DECAY] * ui + rot * ur - k[K_COUPLING] * b
+    out[2] = k[K_WAKE_GAIN] * (k[K_CL0_SQ] - k[K_FOUR_R] * b * b) * b + k[K_FEEDBACK] * ur
 
 
 def rotating_rhs(z: ArrayLike, co: SlowFlowCoefficients) -> NDArray[np.float64]:
@@ -126,17 +141,17 @@ def wake_frame_jacobian(z: NDArray, k: NDArray, jac: NDArray) -> None:
     """Analytic Jacobian of :func:`~vivgym.physics.slowflow.wake_frame_rhs`."""
     ur, ui, b = z[0], z[1], z[2]
     b2 = b * b
-    turn = k[10] + (k[11] + k[12] * b2) * b2
-    d_turn = (2.0 * k[11] + 4.0 * k[12] * b2) * b  # w'(b)
-    rot = -k[0] + k[2] * (ur * ur + ui * ui) - k[7] * ui / b - turn
-    d_ur, d_ui = 2.0 * k[2] * ur, 2.0 * k[2] * ui - k[7] / b
-    d_b = k[7] * ui / b2 - d_turn
-    jac[0, 0] = -k[1] - d_ur * ui
+    turn = k[K_W0] + (k[K_W2] + k[K_W4] * b2) * b2
+    d_turn = (2.0 * k[K_W2] + 4.0 * k[K_W4] * b2) * b  # w'(b)
+    rot = -k[K_DETUNING] + k[K_BACKBONE] * (ur * ur + ui * ui) - k[K_FEEDBACK] * ui / b - turn
+    d_ur, d_ui = 2.0 * k[K_BACKBONE] * ur, 2.0 * k[K_BACKBONE] * ui - k[K_FEEDBACK] / b
+    d_b = k[K_FEEDBACK] * ui / b2 - d_turn
+    jac[0, 0] = -k[K_DECAY] - d_ur * ui
     jac[0, 1] = -rot - d_ui * ui
     jac[0, 2] = -d_b * ui
     jac[1, 0] = rot + d_ur * ur
-    jac[1, 1] = -k[1] + d_ui * ur
-    jac[1, 2] = d_b * ur - k[3]
-    jac[2, 0] = k[7]
+    jac[1, 1] = -k[K_DECAY] + d_ui * ur
+    jac[1, 2] = d_b * ur - k[K_COUPLING]
+    jac[2, 0] = k[K_FEEDBACK]
     jac[2, 1] = 0.0
-    jac[2, 2] = k[4] * (k[5] - 3.0 * k[6] * b * b)
+    jac[2, 2] = k[K_WAKE_GAIN] * (k[K_CL0_SQ] - 3.0 * k[K_FOUR_R] * b * b)

@@ -36,6 +36,19 @@ import numba
 import numpy as np
 from numpy.typing import NDArray
 
+from vivgym.physics.slowflow.coefficients import (
+    K_BACKBONE,
+    K_CL0_SQ,
+    K_DECAY,
+    K_DETUNING,
+    K_FEEDBACK,
+    K_FOUR_R,
+    K_W0,
+    K_W2,
+    K_W4,
+    K_WAKE_GAIN,
+)
+
 __all__ = [
     "DEFAULT_STEP_PHASE",
     "LANES",
@@ -120,9 +133,10 @@ def _rates(ar: float, ai: float, br: float, bi: float, k: NDArray) -> tuple[floa
     b2 = br * br + bi * bi
     a = math.sqrt(a2)
     b = math.sqrt(b2)
-    turning = (abs(k[0]) + 3.0 * k[2] * a2 + (2.0 * k[7] * a / b if b > 0.0 else 0.0)
-               + abs(k[10] + (k[11] + k[12] * b2) * b2))
-    relaxation = k[4] * max(2.0 * k[5], abs(k[5] - 3.0 * k[6] * b2))
+    turning = (abs(k[K_DETUNING]) + 3.0 * k[K_BACKBONE] * a2
+               + (2.0 * k[K_FEEDBACK] * a / b if b > 0.0 else 0.0)
+               + abs(k[K_W0] + (k[K_W2] + k[K_W4] * b2) * b2))
+    relaxation = k[K_WAKE_GAIN] * max(2.0 * k[K_CL0_SQ], abs(k[K_CL0_SQ] - 3.0 * k[K_FOUR_R] * b2))
     return turning, relaxation
 
 
@@ -165,16 +179,16 @@ def _step_constants(k: NDArray, duration: float, n: int, out: NDArray, j: int) -
     ``j`` of ``out`` (shape ``(STEP_CONSTANTS, lanes)``): the ETDRK4 coefficients scaled by
     the step, then ``k2, c, k4, C_L0², 4r, k7``, ``h/2``, ``h/6``, ``k10, k11, k12``."""
     h = duration / n
-    e, e2, q, f1, f2, f3 = etd_coefficients(complex(-k[1], -k[0]) * h)
+    e, e2, q, f1, f2, f3 = etd_coefficients(complex(-k[K_DECAY], -k[K_DETUNING]) * h)
     out[0, j], out[1, j], out[2, j], out[3, j] = e.real, e.imag, e2.real, e2.imag
     out[4, j], out[5, j] = 0.5 * h * q.real, 0.5 * h * q.imag
     out[6, j], out[7, j] = h * f1.real, h * f1.imag
     out[8, j], out[9, j] = 2.0 * h * f2.real, 2.0 * h * f2.imag
     out[10, j], out[11, j] = h * f3.real, h * f3.imag
     for m in range(6):
-        out[12 + m, j] = k[2 + m]
+        out[12 + m, j] = k[K_BACKBONE + m]
     out[18, j], out[19, j] = 0.5 * h, h / 6.0
-    out[20, j], out[21, j], out[22, j] = k[10], k[11], k[12]
+    out[20, j], out[21, j], out[22, j] = k[K_W0], k[K_W2], k[K_W4]
 
 
 @numba.njit(cache=True, inline="always")

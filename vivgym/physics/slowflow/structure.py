@@ -9,7 +9,16 @@ import numba
 import numpy as np
 from numpy.typing import NDArray
 
-from vivgym.physics.rom.equations import HEAD, RomParameters
+from vivgym.physics.rom.equations import (
+    A_INV_ALPHA2,
+    A_K,
+    A_Y,
+    ABSORBER_STRIDE,
+    HEAD,
+    P_INV_MASS,
+    P_STIFFNESS,
+    RomParameters,
+)
 
 __all__ = [
     "branch_frequency",
@@ -61,12 +70,12 @@ def structural_mode(params: RomParameters, near: float) -> tuple[float, NDArray[
 @numba.njit(cache=True)
 def _distinct_poles(p: NDArray, out: NDArray) -> int:
     """Sorted distinct poles ``λ_p`` of absorbers that couple to the mode; returns their count."""
-    n = (p.shape[0] - HEAD) // 5
+    n = (p.shape[0] - HEAD) // ABSORBER_STRIDE
     count = 0
     for j in range(n):
-        base = HEAD + 5 * j
-        if p[base + 2] > 0.0 and p[base] != 0.0:
-            lam = p[base + 2] * p[base + 1]
+        base = HEAD + ABSORBER_STRIDE * j
+        if p[base + A_K] > 0.0 and p[base + A_Y] != 0.0:
+            lam = p[base + A_K] * p[base + A_INV_ALPHA2]
             duplicate = False
             for i in range(count):
                 if abs(out[i] - lam) <= 1e-12 * lam:
@@ -83,16 +92,16 @@ def _distinct_poles(p: NDArray, out: NDArray) -> int:
 
 @numba.njit(cache=True)
 def _frequency_function(p: NDArray, lam: float) -> tuple[float, float]:
-    n = (p.shape[0] - HEAD) // 5
-    mass = 1.0 / p[0]
-    f = p[2] - mass * lam
+    n = (p.shape[0] - HEAD) // ABSORBER_STRIDE
+    mass = 1.0 / p[P_INV_MASS]
+    f = p[P_STIFFNESS] - mass * lam
     df = -mass
     for j in range(n):
-        base = HEAD + 5 * j
-        k = p[base + 2]
+        base = HEAD + ABSORBER_STRIDE * j
+        k = p[base + A_K]
         if k > 0.0:
-            pole = k * p[base + 1]
-            weight = k * p[base] * p[base]
+            pole = k * p[base + A_INV_ALPHA2]
+            weight = k * p[base + A_Y] * p[base + A_Y]
             inverse = 1.0 / (pole - lam)
             f -= weight * lam * inverse
             df -= weight * pole * inverse * inverse
@@ -103,7 +112,7 @@ def _frequency_function(p: NDArray, lam: float) -> tuple[float, float]:
 def structural_branch(p: NDArray, omega: float) -> int:
     """Index of the mode whose frequency is ``omega``: the number of distinct absorber poles
     ``sqrt(k_p/α2p)`` below it (see :func:`branch_frequency`)."""
-    poles = np.empty((p.shape[0] - HEAD) // 5)
+    poles = np.empty((p.shape[0] - HEAD) // ABSORBER_STRIDE)
     count = _distinct_poles(p, poles)
     branch = 0
     for i in range(count):
@@ -121,7 +130,7 @@ def branch_frequency(p: NDArray, branch: int, guess: float) -> float:
     absorbers are being retuned). Agrees with :func:`structural_mode` (an eigensolver) to
     round-off; returns ``nan`` if ``branch`` does not exist.
     """
-    poles = np.empty((p.shape[0] - HEAD) // 5)
+    poles = np.empty((p.shape[0] - HEAD) // ABSORBER_STRIDE)
     count = _distinct_poles(p, poles)
     if branch < 0 or branch > count:
         return np.nan
@@ -129,7 +138,7 @@ def branch_frequency(p: NDArray, branch: int, guess: float) -> float:
     if branch < count:
         hi = poles[branch]
     else:
-        hi = max(2.0 * lo, 2.0 * p[2] * p[0], 2.0 * guess * guess, 1e-300)
+        hi = max(2.0 * lo, 2.0 * p[P_STIFFNESS] * p[P_INV_MASS], 2.0 * guess * guess, 1e-300)
         while _frequency_function(p, hi)[0] > 0.0:
             lo = hi
             hi *= 2.0
