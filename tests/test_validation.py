@@ -49,9 +49,9 @@ def test_parameter_dataclasses_refuse_strings_and_say_which_field() -> None:
 
 
 def test_wind_uses_the_same_checks() -> None:
-    with pytest.raises(ConfigError, match=r"wind.speed: must be in \(0, inf\), got 0"):
+    with pytest.raises(ConfigError, match=r"wind.speed: must be in \(0, 10\], got 0"):
         WindScenario(speed=0.0)
-    with pytest.raises(ConfigError, match=r"wind.std: must be in \[0, inf\), got -0.1"):
+    with pytest.raises(ConfigError, match=r"wind.std: must be in \[0, 2\], got -0.1"):
         WindScenario(std=-0.1)
 
 
@@ -81,3 +81,14 @@ def test_with_defaults_fills_a_dataclass_and_refuses_unknown_keys() -> None:
     assert with_defaults(Two, {"y": 5.0}, "two") == {"x": 1.0, "y": 5.0}
     with pytest.raises(ConfigError, match=r"two\.z: unknown key"):
         with_defaults(Two, {"z": 0}, "two")
+
+
+@pytest.mark.parametrize(("key", "value", "message"), [
+    ("speed", 1e300, r"wind\.speed: must be in \(0, 10\]"),
+    ("gust_rate", 1e300, r"wind\.gust_rate: must be in \[0, 1\]"),
+    ("std", 50.0, r"wind\.std: must be in \[0, 2\]"),
+    ("correlation_time", 1e12, r"wind\.correlation_time: must be in \(0, 1e\+09\]"),
+])
+def test_wind_values_are_bounded(key: str, value: float, message: str) -> None:
+    with pytest.raises(ConfigError, match=message):
+        WindScenario(kind="gusts", **{key: value})

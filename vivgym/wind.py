@@ -30,14 +30,29 @@ from numpy.typing import ArrayLike, NDArray
 from vivgym.errors import ConfigError
 from vivgym.validation import check_number
 
-__all__ = ["WIND_KINDS", "WindScenario", "sample_wind", "sample_winds"]
+__all__ = ["MAX_GUST_RATE", "MAX_LOG_STD", "MAX_SERIES", "MAX_SPEED", "MAX_TIME", "WIND_KINDS",
+           "WindScenario", "sample_wind", "sample_winds"]
 
 WIND_KINDS = ("constant", "ramp", "ou", "gusts", "replay")
 
 
-def _positive(value: float, key: str, *, allow_zero: bool = False) -> None:
-    """``wind.<key>`` must be finite and positive (or zero, if allowed)."""
-    check_number(value, f"wind.{key}", 0.0, low_open=not allow_zero, expressions=False)
+MAX_SPEED = 10.0
+"""Largest speed (relative to the reference wind): the shedding frequency, and with it the
+detuning the integrators must follow, grows with it."""
+MAX_LOG_STD = 2.0
+"""Largest standard deviation of ``log u`` (``e²`` ≈ 7.4 times the median at one sigma)."""
+MAX_TIME = 1e9
+"""Largest time constant (``ramp_time``, ``correlation_time``) in ``τ``."""
+MAX_GUST_RATE = 1.0
+"""Largest gust rate per unit ``τ`` (a decision lasts tens of ``τ``)."""
+MAX_SERIES = 100_000
+"""Most points of a replayed series."""
+
+
+def _positive(value: float, key: str, *, allow_zero: bool = False,
+              high: float | None = None) -> None:
+    """``wind.<key>`` must be finite, positive (or zero, if allowed) and at most ``high``."""
+    check_number(value, f"wind.{key}", 0.0, high, low_open=not allow_zero, expressions=False)
 
 
 @dataclass(frozen=True)
@@ -49,15 +64,16 @@ class WindScenario:
     kind : {"constant", "ramp", "ou", "gusts", "replay"}
         The process.
     speed : float
-        ``u`` at the start (constant, ramp) or the median speed (ou, gusts); ``> 0``.
+        ``u`` at the start (constant, ramp) or the median speed (ou, gusts); in
+        ``(0, MAX_SPEED]`` (relative to the reference wind).
     end_speed, ramp_time : float
-        Ramp target and duration ``τ`` (``> 0``).
+        Ramp target (``(0, MAX_SPEED]``) and duration ``τ`` (``(0, MAX_TIME]``).
     std, correlation_time : float
-        Stationary standard deviation of ``log u`` (``≥ 0``) and correlation time ``τ`` of the
-        Ornstein–Uhlenbeck drift.
+        Stationary standard deviation of ``log u`` (``[0, MAX_LOG_STD]``) and correlation time
+        ``τ`` of the Ornstein–Uhlenbeck drift (``(0, MAX_TIME]``).
     gust_rate, gust_std : float
-        Mean number of gust steps per unit ``τ`` and standard deviation of ``log u`` after a
-        step.
+        Mean number of gust steps per unit ``τ`` (``[0, MAX_GUST_RATE]``) and standard
+        deviation of ``log u`` after a step (``[0, MAX_LOG_STD]``).
     series_time, series_speed : tuple of float
         The replayed series: strictly increasing times and positive speeds.
     """
@@ -77,13 +93,16 @@ class WindScenario:
         if self.kind not in WIND_KINDS:
             raise ConfigError(f"wind.kind: must be one of {', '.join(WIND_KINDS)}, "
                               f"got {self.kind!r}")
-        _positive(self.speed, "speed")
-        _positive(self.end_speed, "end_speed")
-        _positive(self.ramp_time, "ramp_time")
-        _positive(self.std, "std", allow_zero=True)
-        _positive(self.correlation_time, "correlation_time")
-        _positive(self.gust_rate, "gust_rate", allow_zero=True)
-        _positive(self.gust_std, "gust_std", allow_zero=True)
+        _positive(self.speed, "speed", high=MAX_SPEED)
+        _positive(self.end_speed, "end_speed", high=MAX_SPEED)
+        _positive(self.ramp_time, "ramp_time", high=MAX_TIME)
+        _positive(self.std, "std", allow_zero=True, high=MAX_LOG_STD)
+        _positive(self.correlation_time, "correlation_time", high=MAX_TIME)
+        _positive(self.gust_rate, "gust_rate", allow_zero=True, high=MAX_GUST_RATE)
+        _positive(self.gust_std, "gust_std", allow_zero=True, high=MAX_LOG_STD)
+        if len(self.series_time) > MAX_SERIES or len(self.series_speed) > MAX_SERIES:
+            raise ConfigError(f"wind.series_time/series_speed: at most {MAX_SERIES} points, "
+                              f"got {max(len(self.series_time), len(self.series_speed))}")
         object.__setattr__(self, "series_time", tuple(float(t) for t in self.series_time))
         object.__setattr__(self, "series_speed", tuple(float(v) for v in self.series_speed))
         if self.kind == "replay":
@@ -94,8 +113,8 @@ class WindScenario:
                                   f"speed) pairs of equal length, got {len(t)} and {len(v)}")
             if not np.all(np.isfinite(t)) or np.any(np.diff(t) <= 0.0):
                 raise ConfigError("wind.series_time: must be finite and strictly increasing")
-            if not np.all(np.isfinite(v)) or np.any(v <= 0.0):
-                raise ConfigError("wind.series_speed: every speed must be finite and > 0")
+            if not np.all(np.isfinite(v)) or np.any(v <= 0.0) or np.any(v > MAX_SPEED):
+                raise ConfigError(f"wind.series_speed: every speed must be in (0, {MAX_SPEED:g}]")
 
 
 @numba.njit(cache=True)
