@@ -14,7 +14,7 @@ install-dev:
 	$(PYTHON) -m pip install --quiet "$(TORCH_CPU)"
 	$(PYTHON) -m pip install --quiet -e ".[dev]"
 
-# The main job (about 15 minutes on 2 cores): best fixed setting, PPO and SAC trained on the
+# The main job (about 17 minutes on 2 cores): best fixed setting, PPO and SAC trained on the
 # slow flow, every policy evaluated on both backends, report in results/main/report.md.
 demo: install
 	vivgym main configs/main.yaml --overwrite
