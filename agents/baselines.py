@@ -124,47 +124,52 @@ class OracleAdaptive(_Policy):
     engine: Engine | None = field(default=None, repr=False)
 
     def bind(self, engine: Engine) -> None:
-        if engine.batch != 1:
-            raise ValueError("OracleAdaptive: bind a single environment's engine")
         self.engine = engine
         self.targets = shared_grid(self.frequency_points, self.damping_points,
                                    engine.mapping.action_size)
 
     def predict(self, observation: NDArray, state: Any = None, episode_start: Any = None,
                 deterministic: bool = True) -> tuple[NDArray, Any]:
+        """The target of every copy of the bound engine (a single environment's ``(m,)``,
+        a vector environment's ``(B, m)``): all copies are planned in one batch."""
         if self.engine is None:
             raise RuntimeError("OracleAdaptive: call bind(env.unwrapped.engine) first")
         e = self.engine
         targets = self.targets
-        n = len(targets)
-        plan = e.planning_batch(n)  # the current state, at the measured shedding frequency
-        current = e.settings_of(0)
+        n, B = len(targets), e.batch
+        plan = e.planning_batch(n)  # each copy's state, at its measured shedding frequency
+        current = e.settings_of(slice(None))
         r = e.config.actuation.rate_limit
-        moves = int(np.ceil(np.max(np.abs(targets - current)) / r - 1e-12))
+        reach = np.abs(targets[None, :, :] - current[:, None, :]).max(axis=(1, 2))
+        moves = np.ceil(reach / r - 1e-12).astype(int)  # decisions to every target, per copy
         T = e.config.decision_interval
-        cost = np.zeros(n)  # ∫ |Ã| dτ along the path and the settling window
-        for _ in range(moves):  # the actuator's path, one decision at a time
-            plan.move(targets)
-            cost += T * plan.envelope()
-        plan.hold(targets)
+        cost = np.zeros((B, n))  # ∫ |Ã| dτ along the path and the settling window
+        every = np.tile(targets, (B, 1))
+        for k in range(int(moves.max(initial=0))):  # the actuator's path, decision by decision
+            moving = np.repeat(moves > k, n)
+            plan.move(every, np.flatnonzero(moving))
+            cost += (T * plan.envelope() * moving).reshape(B, n)
+        plan.hold(every)
         chunk = self.horizon / self.samples
         for _ in range(self.samples):
             plan.settle(chunk)
-            cost += chunk * plan.envelope()
+            cost += chunk * plan.envelope().reshape(B, n)
         scale = 2.0 * e.sensor_gain / e.amplitude_scale
-        settled = plan.relative_amplitude()
-        mean = scale * cost / (moves * T + self.horizon)
-        mean[~plan.ok()] = np.inf
+        settled = plan.relative_amplitude().reshape(B, n)
+        mean = scale * cost / (moves[:, None] * T + self.horizon)
+        mean[~plan.ok().reshape(B, n)] = np.inf
         # Equivalent candidates (within `tolerance` of the best, or all below `floor`): keep
         # the one nearest to the current settings, so that measurement noise does not make
         # the actuator chase differences nobody could measure.
         score = np.maximum(mean, self.floor)
-        equivalent = score <= (1.0 + self.tolerance) * score.min()
-        distance = np.sum((targets - current) ** 2, axis=1)
-        best = int(np.flatnonzero(equivalent)[np.argmin(distance[equivalent])])
-        self.last_choice = {"target": targets[best], "settled": settled[best],
-                            "mean": mean[best]}
-        return targets[best].astype(np.float32), state
+        equivalent = score <= (1.0 + self.tolerance) * score.min(axis=1, keepdims=True)
+        distance = np.sum((targets[None, :, :] - current[:, None, :]) ** 2, axis=2)
+        best = np.argmin(np.where(equivalent, distance, np.inf), axis=1)
+        rows = np.arange(B)
+        self.last_choice = {"target": targets[best], "settled": settled[rows, best],
+                            "mean": mean[rows, best]}
+        action = targets[best].astype(np.float32)
+        return (action if np.asarray(observation).ndim == 2 else action[0]), state
 
 
 def shared_grid(frequency_points: int, damping_points: int, size: int) -> NDArray:

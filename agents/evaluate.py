@@ -16,7 +16,7 @@ import numpy as np
 import scipy.stats
 from numpy.typing import NDArray
 
-__all__ = ["EpisodeRecord", "PolicyResult", "evaluate_policy", "interval"]
+__all__ = ["EpisodeRecord", "PolicyResult", "evaluate_groups", "evaluate_policy", "interval"]
 
 
 @dataclass
@@ -81,8 +81,9 @@ def evaluate_policy(policy: Any, env_id: str, seeds: list[int], *,
     Parameters
     ----------
     policy : object
-        Has ``predict(obs, deterministic=True) -> (action, state)``; if it has
-        ``needs_engine`` true, ``bind(engine)`` is called after each reset.
+        Has ``predict(obs, deterministic=True) -> (action, state)`` for a batch of
+        observations ``(B, d)``; if it has ``needs_engine`` true, ``bind(engine)`` is called
+        after each reset.
     env_id : str
         Registered ID (either backend).
     seeds : list of int
@@ -90,37 +91,72 @@ def evaluate_policy(policy: Any, env_id: str, seeds: list[int], *,
     env_kwargs : dict, optional
         Keyword changes of the environment configuration.
     progress : callable, optional
-        Called after each episode with no arguments (progress display).
+        Called with the number of episodes finished.
+    """
+    return evaluate_groups(policy, env_id, seeds, env_kwargs=env_kwargs, progress=progress)[0]
+
+
+def evaluate_groups(policy: Any, env_id: str, seeds: list[int], *, groups: int = 1,
+                    names: list[str] | None = None, env_kwargs: dict[str, Any] | None = None,
+                    progress: Any = None) -> list[PolicyResult]:
+    """Every episode of ``groups`` policies at once, in one vector environment.
+
+    Copy ``g·E + j`` (``E = len(seeds)``) runs episode ``seeds[j]`` for group ``g``, and is
+    reset with that seed, so that it sees the wind of the single environment reset with it.
+    ``policy.predict`` gets every copy's observation ``(G·E, d)`` (a group is, for example,
+    one training seed of an agent: :class:`~vivgym.agents.lockstep.policy.SeedPolicies`).
+    A copy's episode ends when it terminates or truncates; later steps of it are not recorded.
+
+    Returns
+    -------
+    list of PolicyResult
+        One per group, named ``names[g]`` (default: the policy's ``name``).
     """
     import vivgym  # noqa: F401  (registers the IDs)
 
-    result = PolicyResult(getattr(policy, "name", type(policy).__name__), env_id)
-    env = gym.make(env_id, **(env_kwargs or {}))
+    E = len(seeds)
+    B = groups * E
+    env = gym.make_vec(env_id, num_envs=B, vectorization_mode="vector_entry_point",
+                       **(env_kwargs or {}))
     engine = env.unwrapped.engine
     scale = engine.amplitude_scale
-    for seed in seeds:
-        obs, info = env.reset(seed=int(seed))
-        if getattr(policy, "needs_engine", False):
-            policy.bind(engine)
-        amplitude, wind, detuning, settings = [], [], [], []
-        effort, terminated, state = 0.0, False, None
-        start = True
-        while True:
-            action, state = policy.predict(obs, state=state, episode_start=np.array([start]),
-                                           deterministic=True)
-            start = False
-            obs, _, terminated, truncated, info = env.step(np.asarray(action, dtype=np.float32))
-            effort += engine.effort_of(0)
-            amplitude.append(info["amplitude"] / scale)
-            wind.append(info["wind_speed"])
-            detuning.append(info["detuning"])
-            settings.append(engine.settings_of(0))
-            if terminated or truncated:
-                break
-        result.episodes.append(EpisodeRecord(int(seed), np.array(amplitude), np.array(wind),
-                                             np.array(detuning), np.array(settings), effort,
-                                             bool(terminated)))
-        if progress is not None:
-            progress()
+    obs, _ = env.reset(seed=[int(s) for s in seeds] * groups)
+    if getattr(policy, "needs_engine", False):
+        policy.bind(engine)
+    steps = engine.config.episode_steps
+    amplitude, wind, detuning = (np.full((steps, B), np.nan) for _ in range(3))
+    settings = np.full((steps, B, env.single_action_space.shape[0]), np.nan)
+    effort = np.zeros((steps, B))
+    length = np.full(B, steps)
+    terminated = np.zeros(B, dtype=bool)
+    running = np.ones(B, dtype=bool)
+    state = None
+    for t in range(steps):
+        action, state = policy.predict(obs, state=state, episode_start=np.full(B, t == 0),
+                                       deterministic=True)
+        obs, _, term, trunc, info = env.step(np.asarray(action, dtype=np.float32))
+        amplitude[t] = np.where(running, info["amplitude"] / scale, np.nan)
+        wind[t], detuning[t] = info["wind_speed"], info["detuning"]
+        settings[t] = engine.settings_of(slice(None))
+        effort[t] = engine.effort_of(slice(None))
+        ended = running & (term | trunc)
+        length[ended] = t + 1
+        terminated |= running & term
+        running &= ~ended
+        if progress is not None and ended.any():
+            progress(int(ended.sum()))
+        if not running.any():
+            break
     env.close()
-    return result
+    label = names or [getattr(policy, "name", type(policy).__name__)] * groups
+    results = []
+    for g in range(groups):
+        result = PolicyResult(label[g], env_id)
+        for j, seed in enumerate(seeds):
+            i, n = g * E + j, length[g * E + j]
+            result.episodes.append(EpisodeRecord(int(seed), amplitude[:n, i], wind[:n, i],
+                                                 detuning[:n, i], settings[:n, i],
+                                                 float(effort[:n, i].sum()),
+                                                 bool(terminated[i])))
+        results.append(result)
+    return results

@@ -361,9 +361,11 @@ class Engine:
         """A copy of the current settings of copy (or copies) ``rows``."""
         return self.plant.settings[rows].copy()
 
-    def effort_of(self, i: int) -> float:
-        """``Σ_j Δs_j²``: the squared change of copy ``i``'s settings in the last decision."""
-        return float(np.sum(self.plant.change[i] ** 2))
+    def effort_of(self, rows: int | NDArray) -> float | NDArray:
+        """``Σ_j Δs_j²``: the squared change of the settings of copy (or copies) ``rows`` in
+        the last decision."""
+        value = np.sum(self.plant.change[rows] ** 2, axis=-1)
+        return float(value) if np.ndim(value) == 0 else value
 
     def decisions(self) -> NDArray[np.int64]:
         """Decisions taken by each copy in its episode (a copy)."""
@@ -384,16 +386,19 @@ class Engine:
         wake ahead of the cable."""
         raise NotImplementedError
 
-    def planning_batch(self, count: int, i: int = 0) -> PlanningBatch:
-        """``count`` candidates of copy ``i``'s plant, started from its current slow state
-        (:meth:`slow_state`, either backend) and settings in a steady wind at its measured
-        shedding frequency (model-based planning, :class:`PlanningBatch`)."""
-        u = self.measured_frequency()[i] / self.omega_ref
+    def planning_batch(self, count: int, rows: int | NDArray | None = None) -> PlanningBatch:
+        """``count`` candidates of each copy in ``rows`` (an index, indices, or ``None`` for
+        every copy), started from the copy's current slow state (:meth:`slow_state`, either
+        backend) and settings in a steady wind at its measured shedding frequency
+        (model-based planning, :class:`PlanningBatch`). Candidate ``c`` of the ``r``-th copy
+        is row ``r·count + c``."""
+        rows = self._all if rows is None else np.atleast_1d(np.asarray(rows, dtype=np.int64))
+        u = self.measured_frequency()[rows] / self.omega_ref
         a, q, gamma = self.slow_state()
-        w = self.plant.omega_y[i]
-        return PlanningBatch(self, count, u, wake_from_polar(a[i], q[i], gamma[i]),
-                             w if math.isfinite(w) else self.omega_nominal,
-                             self.plant.settings[i])
+        z = np.array([wake_from_polar(a[i], q[i], gamma[i]) for i in rows]).reshape(-1, 3)
+        w = self.plant.omega_y[rows]
+        w = np.where(np.isfinite(w), w, self.omega_nominal)
+        return PlanningBatch(self, count, u, z, w, self.plant.settings[rows])
 
     # backend hooks
     def _warm_start(self, rows: NDArray) -> None:
@@ -413,45 +418,53 @@ class Engine:
 
 
 class PlanningBatch:
-    """Candidates of one copy's plant on the slow flow, driven through the engine's phases
-    (:mod:`vivgym.envs.kernels`) in a steady wind ``u`` (made by :meth:`Engine.planning_batch`).
+    """Candidates of copies' plants on the slow flow, driven through the engine's phases
+    (:mod:`vivgym.envs.kernels`), each copy's in its own steady wind (made by
+    :meth:`Engine.planning_batch`).
 
     Parameters
     ----------
     engine : Engine
         The plant (its design and decision parameters).
     count : int
-        Number of candidates ``n``.
-    u : float
-        Wind speed (``ω̄_s = u ω_ref``).
-    z : ndarray, shape (3,)
-        Starting slow state ``(Re u, Im u, b)`` of every candidate.
-    omega_y : float
-        Starting structural frequency.
-    settings : ndarray, shape (m,)
-        Starting settings.
+        Number of candidates ``n`` of each copy.
+    u : ndarray, shape (R,)
+        Wind speed of each copy (``ω̄_s = u ω_ref``).
+    z : ndarray, shape (R, 3)
+        Starting slow state ``(Re u, Im u, b)`` of each copy.
+    omega_y : ndarray, shape (R,)
+        Starting structural frequency of each copy.
+    settings : ndarray, shape (R, m)
+        Starting settings of each copy.
     """
 
-    def __init__(self, engine: Engine, count: int, u: float, z: NDArray, omega_y: float,
+    def __init__(self, engine: Engine, count: int, u: NDArray, z: NDArray, omega_y: NDArray,
                  settings: NDArray) -> None:
         m = engine.mapping
         self._design = engine.design
         self._setup = engine._setup
         self._relative_gain = engine.sensor_gain / engine.amplitude_scale
         self.interval = engine.config.decision_interval
-        self.rows = np.arange(count)
-        self.plant = Plant.nominal(count, settings, m.k_nominal, m.c_nominal,
-                                   engine.design.base, omega_y, engine.omega_ref)
-        self.tables = Tables.steady(1, count, u)
-        self.slow = SlowState(np.tile(z, (count, 1)), np.full(count, 1.0))
+        self.count = count
+        total = len(u) * count
+        self.rows = np.arange(total)
+        self.plant = Plant.nominal(total, settings[0], m.k_nominal, m.c_nominal,
+                                   engine.design.base, 0.0, engine.omega_ref)
+        self.plant.settings[:] = np.repeat(settings, count, axis=0)
+        self.plant.omega_y[:] = np.repeat(omega_y, count)
+        self.tables = Tables.steady(1, total)
+        self.tables.wind[:] = np.repeat(u, count)[None, :]
+        self.slow = SlowState(np.repeat(z, count, axis=0), np.full(total, 1.0))
         self._kp, self._kd = tuple(self.plant), tuple(self._design)
         self._kt, self._ks = tuple(self.tables), tuple(self.slow)
 
-    def move(self, targets: NDArray) -> None:
-        """One decision towards ``targets`` ``(n, m)``: actuate, configure, integrate ``T``."""
+    def move(self, targets: NDArray, rows: NDArray | None = None) -> None:
+        """One decision towards ``targets`` ``(n, m)``: actuate, configure, integrate ``T``
+        (the candidates ``rows`` only, default all; the others must be at their targets)."""
+        rows = self.rows if rows is None else rows
         kernels.actuate(self._kp, targets, self._setup)
-        kernels.configure(self._kp, self._kd, self._kt, self.rows, self._setup)
-        kernels.slow_settle(self._kp, self._ks, self.rows, self.interval, self._setup)
+        kernels.configure(self._kp, self._kd, self._kt, rows, self._setup)
+        kernels.slow_settle(self._kp, self._ks, rows, self.interval, self._setup)
 
     def hold(self, settings: NDArray) -> None:
         """Put the candidates at ``settings`` ``(n, m)`` (configure, no integration)."""
