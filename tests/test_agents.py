@@ -11,7 +11,7 @@ import yaml
 
 from vivgym.agents.baselines import FixedPolicy, OracleAdaptive, RandomPolicy, fixed_setting_cost
 from vivgym.agents.evaluate import evaluate_policy, interval
-from vivgym.agents.report import targets, write_report
+from vivgym.agents.report import targets
 from vivgym.agents.train import load_agent, load_train_spec
 from vivgym.cli.main import main
 from vivgym.errors import ConfigError
@@ -82,7 +82,7 @@ def test_linear_schedules_in_agent_configs(tmp_path: Path) -> None:
             load_train_spec("ppo", learning_rate=bad)
 
 
-def test_evaluator_and_report_on_the_baselines(tmp_path: Path) -> None:
+def test_evaluator_on_the_baselines() -> None:
     seeds = [1, 2]
     policies = [FixedPolicy(np.array([-1.0, 1.0, -1.0, 1.0]), name="best fixed"),
                 OracleAdaptive(horizon=500.0, frequency_points=5, damping_points=2),
@@ -98,13 +98,23 @@ def test_evaluator_and_report_on_the_baselines(tmp_path: Path) -> None:
     # effort: frequency settings move 0.25 four times; the damping settings start at the
     # top of their 0..1x range (nominal) and stay
     assert first.episodes[0].effort == pytest.approx(2 * 4 * 0.25 ** 2, rel=1e-9)
-    report = write_report(tmp_path, results, scenario="adaptive", context={"note": "test"})
-    text = report.read_text()
-    assert "| best fixed |" in text and "oracle adaptive" in text
-    data = json.loads((tmp_path / "report.json").read_text())
-    assert set(data["results"]) == {SLOW, ROM}
-    assert (tmp_path / "episodes.png").stat().st_size > 10_000
-    assert data["targets"][0]["check"].startswith("oracle adaptive lowers")
+    oracle = results[ROM][1]
+    assert oracle.policy == "oracle adaptive"
+    assert all(np.all(np.isfinite(e.amplitude)) for e in oracle.episodes)
+
+
+@pytest.mark.parametrize("env_id", [SLOW, ROM])
+def test_the_oracle_plans_a_batch_of_copies_as_each_alone(env_id: str) -> None:
+    """Planning every copy of a vector env in one batch gives each copy the plan it gets
+    alone (the candidates of different copies never mix)."""
+    oracle = OracleAdaptive(horizon=500.0, frequency_points=5, damping_points=2)
+    both = evaluate_policy(oracle, env_id, [3, 4], env_kwargs=QUICK_ENV)
+    for episode in both.episodes:
+        alone = evaluate_policy(oracle, env_id, [episode.seed], env_kwargs=QUICK_ENV)
+        np.testing.assert_array_equal(alone.episodes[0].settings, episode.settings)
+        np.testing.assert_allclose(alone.episodes[0].amplitude, episode.amplitude,
+                                   rtol=1e-12)
+    assert not np.array_equal(both.episodes[0].settings, both.episodes[1].settings)
 
 
 def test_fixed_cost_equals_the_evaluated_episode_mean() -> None:
@@ -119,16 +129,15 @@ def test_fixed_cost_equals_the_evaluated_episode_mean() -> None:
 def test_interval_and_targets_arithmetic() -> None:
     mean, _, hi = interval(np.array([1.0, 2.0, 3.0]))
     assert mean == 2.0 and hi - mean == pytest.approx(4.302653 / np.sqrt(3), rel=1e-6)
-    rows = {SLOW: [{"policy": "best fixed", "mean_amplitude": 0.2},
-                   {"policy": "oracle adaptive", "mean_amplitude": 0.1},
-                   {"policy": "PPO", "mean_amplitude": 0.125}],
-            ROM: [{"policy": "best fixed", "mean_amplitude": 0.2},
-                  {"policy": "PPO", "mean_amplitude": 0.21}]}
-    checks = {c["check"][:20]: c for c in targets(rows)}
-    assert checks["oracle adaptive lowe"]["met"] and checks["oracle adaptive lowe"]["value"] \
-        == "50.0 %"
-    assert checks["PPO closes >= 70 % o"]["value"] == "75.0 %"
-    assert not checks["PPO (trained on the "]["met"]
+    rows = {SLOW: {"best fixed": {"iqm": 0.2}, "oracle adaptive": {"iqm": 0.1},
+                   "PPO": {"iqm": 0.125, "iqm_ci": [0.11, 0.19]},
+                   "SAC": {"iqm": 0.15, "iqm_ci": [0.12, 0.16]}},
+            ROM: {"best fixed": {"iqm": 0.2}, "PPO": {"iqm": 0.19, "iqm_ci": [0.15, 0.21]}}}
+    checks = targets(rows, ["PPO", "SAC"])
+    assert [c["met"] for c in checks] == [True, True, True, False]
+    assert checks[0]["value"] == "50.0 %"
+    assert checks[1]["value"].startswith("75.0 %") and "(PPO)" in checks[1]["check"]
+    assert checks[3]["value"] == "upper end 0.2100 >= 0.2000"
 
 
 @pytest.mark.slow

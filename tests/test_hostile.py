@@ -148,7 +148,7 @@ def cli_cases(tmp: Path) -> dict[str, tuple[list[str], str, list[str]]]:
     (tmp / "list.yaml").write_text("- 1\n- 2\n")
     (tmp / "broken.yaml").write_text("seed: [1\n")
     (tmp / "bad_agent.yaml").write_text("algo: ppo\nvivgym/ConductorVIVSlowFlow-v0: {n_envs: [\n")
-    (tmp / "main_bad_agent.yaml").write_text(f"agents:\n  - {{config: {tmp / 'bad_agent.yaml'}}}\n")
+    (tmp / "main_bad_agent.yaml").write_text("agents:\n  - {algo: ppo, settings: {n_envs: [1]}}\n")
     out = str(tmp / "out")
     return {
         "modes --count 100000": (["modes", "paper/fig8", "--count", "100000"], "modes",
@@ -179,7 +179,8 @@ def cli_cases(tmp: Path) -> dict[str, tuple[list[str], str, list[str]]]:
         "YAML error in main config": (["main", str(tmp / "broken.yaml"), "--output", out],
                                       "main", ["broken.yaml", "not valid YAML"]),
         "bad agent spec in main": (["main", str(tmp / "main_bad_agent.yaml"), "--output", out],
-                                   "main", ["agents[0]", "bad_agent.yaml", "not valid YAML"]),
+                                   "main", ["main_bad_agent.yaml", "agents[0].settings.n_envs",
+                                            "must be an integer in [1, 4096]"]),
     }
 
 
@@ -207,20 +208,26 @@ def test_json_output_is_strict_with_a_reason(tmp_path: Path) -> None:
     assert any("not finite; written as null" in note for note in data["notes"])
 
 
-def test_bad_agent_spec_in_main_fails_within_a_second(tmp_path: Path) -> None:
+def test_bad_agent_settings_in_main_fail_within_a_second(tmp_path: Path) -> None:
     from vivgym.agents.main_job import load_main_config
 
-    load_yaml(CONFIG_ROOT / "main.yaml")  # imports warmed
-    spec = tmp_path / "bad.yaml"
-    spec.write_text("algo: ppo\nvivgym/ConductorVIVSlowFlow-v0: {n_envs: 0}\n")
+    load_main_config()  # imports warmed
     main = tmp_path / "main.yaml"
-    main.write_text("agents:\n  - {config: ppo}\n")
-    load_main_config(main)  # pays the one-off imports (stable-baselines3) of a good spec
-    main.write_text(f"agents:\n  - {{config: ppo}}\n  - {{config: {spec}}}\n")
+    main.write_text("agents:\n  - {algo: ppo}\n  - {algo: sac, settings: {n_envs: 0}}\n")
     started = time.perf_counter()
-    with pytest.raises(ConfigError, match=r"agents\[1\]: .*n_envs: must be an integer in"):
-        load_main_config(tmp_path / "main.yaml")
+    with pytest.raises(ConfigError, match=r"agents\[1\]\.settings\.n_envs: must be an "
+                                          r"integer in \[1, 4096\]"):
+        load_main_config(main)
     assert time.perf_counter() - started < 1.0
+    main.write_text("seeds: [0, 0]\n")
+    with pytest.raises(ConfigError, match="seeds: must be distinct"):
+        load_main_config(main)
+    main.write_text("seeds: [-1]\n")
+    with pytest.raises(ConfigError, match=r"seeds\[0\]: must be an integer"):
+        load_main_config(main)
+    main.write_text("agents:\n  - {algo: ppo}\n  - {algo: ppo}\n")
+    with pytest.raises(ConfigError, match="each algorithm once"):
+        load_main_config(main)
 
 
 # ---------------------------------------------------------------- in-process: loader, numbers

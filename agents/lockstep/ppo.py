@@ -36,20 +36,20 @@ __all__ = ["ActorCritic", "PPOSettings", "gae", "ppo_losses", "train_ppo"]
 class PPOSettings:
     """Hyperparameters (per seed). ``n_timesteps`` counts the env steps of one seed."""
 
-    n_timesteps: int = 400_000
-    n_envs: int = 64
-    n_steps: int = 64
-    n_epochs: int = 5
+    n_timesteps: int = 2_000_000
+    n_envs: int = 128
+    n_steps: int = 32
+    n_epochs: int = 2
     batch_size: int = 1024
-    learning_rate: float = 3.0e-4
-    gamma: float = 0.98
+    learning_rate: float = 1.0e-3
+    gamma: float = 0.9
     gae_lambda: float = 0.95
     clip_range: float = 0.2
     ent_coef: float = 0.0
     vf_coef: float = 0.5
     max_grad_norm: float = 0.5
     log_std_init: float = 0.0
-    net_arch: list[int] = field(default_factory=lambda: [64, 64])
+    net_arch: list[int] = field(default_factory=lambda: [32, 32])
     activation: str = "relu"
 
     def to_dict(self) -> dict[str, Any]:

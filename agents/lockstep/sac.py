@@ -62,13 +62,15 @@ class SoftActorCritic(nn.Module):
         g = seed_generators(seeds, stream=1)
         self.action_size = action_size
         self.actor = SeedMLP(g, obs_size, net_arch, 2 * action_size, activation="relu")
-        self.q1 = SeedMLP(g, obs_size + action_size, net_arch, 1, activation="relu")
-        self.q2 = SeedMLP(g, obs_size + action_size, net_arch, 1, activation="relu")
-        self.q1_target = SeedMLP(g, obs_size + action_size, net_arch, 1, activation="relu")
-        self.q2_target = SeedMLP(g, obs_size + action_size, net_arch, 1, activation="relu")
-        self.q1_target.load_state_dict(self.q1.state_dict())
-        self.q2_target.load_state_dict(self.q2.state_dict())
-        for p in (*self.q1_target.parameters(), *self.q2_target.parameters()):
+        # the twin critics of every seed as one batch of 2S networks: (q1 of every seed,
+        # then q2 of every seed), so that both cost one call
+        twins = seed_generators(seeds, stream=5)
+        self.critic = SeedMLP([*g, *twins], obs_size + action_size, net_arch, 1,
+                              activation="relu")
+        self.critic_target = SeedMLP([*g, *twins], obs_size + action_size, net_arch, 1,
+                                     activation="relu")
+        self.critic_target.load_state_dict(self.critic.state_dict())
+        for p in self.critic_target.parameters():
             p.requires_grad_(False)
         self.log_alpha = nn.Parameter(torch.zeros(len(seeds), 1))
 
@@ -87,7 +89,10 @@ class SoftActorCritic(nn.Module):
 
     @staticmethod
     def q(net: SeedMLP, obs: torch.Tensor, action: torch.Tensor) -> torch.Tensor:
-        return net(torch.cat([obs, action], dim=-1)).squeeze(-1)
+        """Both critics' values ``(2, S, B)`` of ``(S, B, ·)`` observations and actions."""
+        x = torch.cat([obs, action], dim=-1)
+        S = x.shape[0]
+        return net(torch.cat([x, x])).squeeze(-1).view(2, S, -1)
 
 
 def _noise(generators: list[torch.Generator], shape: tuple[int, ...]) -> torch.Tensor:
@@ -108,24 +113,23 @@ def sac_update(model: SoftActorCritic, optimisers: dict[str, torch.optim.Optimiz
     alpha = model.log_alpha.detach().exp()
     with torch.no_grad():
         next_actions, next_log_prob = model.sample(nxt, noise[1])
-        q_next = torch.minimum(model.q(model.q1_target, nxt, next_actions),
-                               model.q(model.q2_target, nxt, next_actions))
+        q_next = model.q(model.critic_target, nxt, next_actions).min(0).values
         q_next = q_next - alpha * next_log_prob
         target = batch["reward"] + (1.0 - batch["terminated"]) * settings.gamma * q_next
-    q1, q2 = model.q(model.q1, obs, act), model.q(model.q2, obs, act)
-    critic_loss = 0.5 * (((q1 - target) ** 2).mean(1) + ((q2 - target) ** 2).mean(1))
+    q = model.q(model.critic, obs, act)
+    critic_loss = 0.5 * ((q - target) ** 2).mean(2).sum(0)
     optimisers["critic"].zero_grad(set_to_none=True)
     critic_loss.sum().backward()
     optimisers["critic"].step()
-    q_pi = torch.minimum(model.q(model.q1, obs, actions_pi), model.q(model.q2, obs, actions_pi))
+    q_pi = model.q(model.critic, obs, actions_pi).min(0).values
     actor_loss = (alpha * log_prob - q_pi).mean(1)
     optimisers["actor"].zero_grad(set_to_none=True)
     actor_loss.sum().backward()
     optimisers["actor"].step()
     with torch.no_grad():
-        for net, target_net in ((model.q1, model.q1_target), (model.q2, model.q2_target)):
-            for p, t in zip(net.parameters(), target_net.parameters(), strict=True):
-                t.mul_(1.0 - settings.tau).add_(p, alpha=settings.tau)
+        for p, t in zip(model.critic.parameters(), model.critic_target.parameters(),
+                        strict=True):
+            t.mul_(1.0 - settings.tau).add_(p, alpha=settings.tau)
     return {"critic": critic_loss, "actor": actor_loss, "alpha": alpha.squeeze(-1)}
 
 
@@ -174,7 +178,7 @@ def train_sac(env_id: str, seeds: Sequence[int], settings: SACSettings, *,
     lr = settings.learning_rate
     optimisers = {
         "actor": torch.optim.Adam(model.actor.parameters(), lr=lr),
-        "critic": torch.optim.Adam([*model.q1.parameters(), *model.q2.parameters()], lr=lr),
+        "critic": torch.optim.Adam(model.critic.parameters(), lr=lr),
         "alpha": torch.optim.Adam([model.log_alpha], lr=lr)}
     norm = RunningNorm(S, d)
     acting, sampling, updating = (seed_generators(seeds, stream=k) for k in (2, 3, 4))

@@ -1,4 +1,4 @@
-"""``vivgym bench rom|slowflow|env``: integrator and environment throughput, measured in one
+"""``vivgym bench rom|slowflow|env|train``: integrator and environment throughput, measured in one
 run."""
 
 from __future__ import annotations
@@ -17,6 +17,8 @@ def _run(args: argparse.Namespace) -> int:
         return _run_slowflow(args)
     if args.target == "env":
         return _run_env(args)
+    if args.target == "train":
+        return _run_train(args)
     result = bench_rom(repeats=args.repeats)
     if args.json:
         print_json(result, indent=2)
@@ -78,10 +80,30 @@ def _run_env(args: argparse.Namespace) -> int:
     return 0
 
 
+def _run_train(args: argparse.Namespace) -> int:
+    from vivgym.agents.bench_training import bench_training
+
+    print("timing PPO training: stable-baselines3 and the lockstep PPO (about 90 s)...",
+          flush=True)
+    r = bench_training()
+    if args.json:
+        print_json(r, indent=2)
+        return 0
+    sb3 = r["sb3_ppo_steps_per_s"]
+    print("PPO training throughput on ConductorVIVSlowFlow-v0 (env steps/s, one run):")
+    print(f"  stable-baselines3 PPO, 8 copies (DummyVecEnv)   {sb3:>10,.0f}")
+    print(f"  lockstep PPO, 1 seed x 128 copies              "
+          f"{r['lockstep_ppo_1_seed_steps_per_s']:>10,.0f}   {r['ratio_1_seed']:.1f}x")
+    print(f"  lockstep PPO, 5 seeds x 128 copies (all seeds) "
+          f"{r['lockstep_ppo_5_seeds_steps_per_s']:>10,.0f}   {r['ratio_5_seeds']:.1f}x")
+    return 0
+
+
 def add_parser(sub: argparse._SubParsersAction) -> None:
     """Register the ``bench`` subcommand."""
     parser = sub.add_parser("bench", help="benchmarks", description=__doc__)
-    parser.add_argument("target", choices=["rom", "slowflow", "env"], help="what to benchmark")
+    parser.add_argument("target", choices=["rom", "slowflow", "env", "train"],
+                        help="what to benchmark")
     parser.add_argument("--repeats", type=int_in(1, 100), default=3,
                         help="timed repeats, 1 to 100 (best kept)")
     parser.add_argument("--json", action="store_true", help="print JSON")
