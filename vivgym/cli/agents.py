@@ -1,4 +1,4 @@
-"""``vivgym train | evaluate | main``: SB3 agents, baselines and the fixed-vs-adaptive report.
+"""``vivgym train | evaluate | main | sweep``: agents, baselines and the fixed-vs-adaptive report.
 
 The code lives in :mod:`vivgym.agents` (the checkout's ``agents/`` folder).
 """
@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 from pathlib import Path
 
 from vivgym.cli.args import MAX_SEED, int_in
@@ -18,6 +19,9 @@ MAX_TIMESTEPS = 10**9
 
 MAX_EPISODES = 10_000
 """Most evaluation episodes per policy and backend."""
+
+MAX_CPUS_PER_TRIAL = 256
+"""Most CPUs of one sweep trial (``vivgym.agents.sweep.MAX_CPUS_PER_TRIAL``)."""
 
 
 def _best_fixed_setting(path: str) -> list[float]:
@@ -141,8 +145,51 @@ def _main(args: argparse.Namespace) -> int:
     return 0
 
 
+def _sweep(args: argparse.Namespace) -> int:
+    from vivgym.agents.sweep import RayMissingError, SweepError, run_sweep
+
+    try:
+        reports = run_sweep(args.config, seeds=args.seeds, algos=args.algos,
+                            scenarios=args.scenarios, output=args.output,
+                            address=args.address, cpus_per_trial=args.cpus_per_trial,
+                            progress=not args.no_progress, argv=args.argv)
+    except RayMissingError as exc:
+        raise ConfigError(str(exc)) from None
+    except SweepError as exc:
+        print(f"vivgym sweep: {exc}", file=sys.stderr)
+        return 1
+    for name, report in reports.items():
+        print(f"{name}: {report}")
+    return 0
+
+
+def _add_sweep_parser(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("sweep", help="the main job's seeds as Ray Tune trials, then its report",
+                       description="Train every (scenario, algorithm, seed) as one Ray Tune "
+                                   "trial on a local Ray or a cluster, then write each "
+                                   "scenario's main-job report. Needs pip install "
+                                   "\"vivgym[ray]\".")
+    p.add_argument("config", nargs="?", default=None, help="main-job config with the "
+                   "algorithms' settings (default configs/main.yaml)")
+    p.add_argument("--seeds", nargs="+", type=int_in(0, MAX_SEED), default=None,
+                   help="training seeds, 0 to 2**31-1 (default: the config's)")
+    p.add_argument("--algos", nargs="+", default=None,
+                   help="ppo and/or sac, each in the config's agents (default: the config's)")
+    p.add_argument("--scenarios", nargs="+", default=None, help="environment configs "
+                   "(configs/envs names or YAML files; default: the config's scenario)")
+    p.add_argument("--output", default="results/sweep", help="sweep folder: new, empty or "
+                   "an earlier sweep's, which is continued (default results/sweep)")
+    p.add_argument("--address", default=None, help="Ray cluster address (auto, HOST:PORT); "
+                   "default: a local Ray")
+    p.add_argument("--cpus-per-trial", type=int_in(1, MAX_CPUS_PER_TRIAL), default=1,
+                   help=f"CPUs per trial, 1 to {MAX_CPUS_PER_TRIAL} (default 1)")
+    p.add_argument("--no-progress", action="store_true",
+                   help="no Tune progress table, worker output or progress bars")
+    p.set_defaults(run=_sweep)
+
+
 def add_parsers(sub: argparse._SubParsersAction) -> None:
-    """Register ``train``, ``evaluate`` and ``main``."""
+    """Register ``train``, ``evaluate``, ``main`` and ``sweep``."""
     p = sub.add_parser("train", help="train a PPO/SAC agent",
                        description="Train a stable-baselines3 agent from configs/agents/*.yaml.")
     p.add_argument("config", help="agent config: ppo, sac or a YAML path")
@@ -185,3 +232,5 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
                    help="replace a main-job run already in the output folder")
     p.add_argument("--no-progress", action="store_true", help="no progress bars")
     p.set_defaults(run=_main)
+
+    _add_sweep_parser(sub)

@@ -1,5 +1,5 @@
 """The ``vivgym`` command line: ``vivgym modes | simulate | frc | compare | figure | bench |
-train | evaluate | main``."""
+train | evaluate | main | sweep``."""
 
 from __future__ import annotations
 
