@@ -31,13 +31,14 @@ test: install-dev
 
 # The Ray path (optional extra vivgym[ray]) in its own virtual environment under build/: ray
 # pins gymnasium 1.2.2, which must not replace the gymnasium of the main environment. Runs the
-# RLlib tests (one PPO iteration per ID with a separate env-runner process).
+# RLlib tests (one PPO iteration per ID with a separate env-runner process) and a tiny
+# `vivgym sweep` (2 seeds x PPO and SAC as Ray Tune trials on a local Ray, then the report).
 RAY_VENV ?= build/venv-ray
 test-ray:
 	$(PYTHON) -m venv $(RAY_VENV)
 	$(RAY_VENV)/bin/python -m pip install --quiet "$(TORCH_CPU)"
 	$(RAY_VENV)/bin/python -m pip install --quiet -e ".[ray,dev]"
-	$(RAY_VENV)/bin/python -m pytest -q -m slow tests/test_workers.py
+	$(RAY_VENV)/bin/python -m pytest -q -m slow tests/test_workers.py tests/test_sweep.py
 
 test-slow: install-dev
 	$(PYTHON) -m pytest -q -m slow
