@@ -160,17 +160,19 @@ def _check_algos(algos: Sequence[str], config: Mapping[str, Any]) -> list[str]:
 def _scenario(scenario: str) -> tuple[str, str]:
     """``(folder name, scenario for the environments)`` of one scenario, checked."""
     from vivgym.envs.config import load_env_config
-    from vivgym.resources import CONFIG_ROOT
+    from vivgym.resources import CONFIG_ROOT, resolve_config_path
 
     if not isinstance(scenario, str) or not scenario.strip():
         raise ConfigError(f"scenarios: expected a scenario name, got {scenario!r}")
-    shipped = sorted(p.stem for p in (CONFIG_ROOT / "envs").glob("*.yaml"))
+    try:
+        resolve_config_path(scenario, "envs")
+    except ConfigError:
+        shipped = sorted(p.stem for p in (CONFIG_ROOT / "envs").glob("*.yaml"))
+        raise ConfigError(f"scenarios: unknown scenario {scenario!r} (a name under "
+                          f"configs/envs/: {', '.join(shipped)}; or a YAML file)") from None
     try:
         load_env_config(scenario)
     except ConfigError as exc:
-        if "no such configuration file" in str(exc):
-            raise ConfigError(f"scenarios: unknown scenario {scenario!r} (a name under "
-                              f"configs/envs/: {', '.join(shipped)}; or a YAML file)") from None
         raise ConfigError(f"scenarios: {scenario!r}: {exc}") from None
     path = Path(scenario)
     # a file named relative to the working directory: absolute, as trials run elsewhere

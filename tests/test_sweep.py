@@ -88,6 +88,15 @@ def test_defaults_come_from_the_config(tiny: Path, tmp_path: Path) -> None:
     assert plan.agents == [{"algo": "sac", "settings": plan.agents[0]["settings"]}]
 
 
+def test_bad_scenario_file_is_named(tiny: Path, tmp_path: Path) -> None:
+    from vivgym.agents.sweep import plan_sweep
+
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("episode_steps: 0\n")
+    with pytest.raises(ConfigError, match=r"^scenarios: '.*bad.yaml': .*episode_steps"):
+        plan_sweep(tiny, scenarios=[str(bad)], output=tmp_path / "out")
+
+
 def test_output_that_is_not_a_sweep_is_refused(tiny: Path, tmp_path: Path) -> None:
     from vivgym.agents.sweep import plan_sweep
 
