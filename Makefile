@@ -14,8 +14,9 @@ install-dev:
 	$(PYTHON) -m pip install --quiet "$(TORCH_CPU)"
 	$(PYTHON) -m pip install --quiet -e ".[dev]"
 
-# The main job (about 17 minutes on 2 cores): best fixed setting, PPO and SAC trained on the
-# slow flow, every policy evaluated on both backends, report in results/main/report.md.
+# The main job (about 6 minutes on 2 cores, numba compilation included): best fixed setting,
+# PPO and SAC trained on the slow flow over 5 seeds each, every policy evaluated on both
+# backends, report in results/main/report.md.
 demo: install
 	vivgym main configs/main.yaml --overwrite
 

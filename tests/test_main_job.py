@@ -81,7 +81,7 @@ def test_every_seed_has_its_folder_and_the_plots_exist(tiny_run: Path) -> None:
 def test_a_resumed_job_keeps_finished_seeds(tiny_run: Path) -> None:
     out = tiny_run / "out"
     before = (out / "ppo" / "seed_3" / "policy.pt").read_bytes()
-    with pytest.raises(ConfigError, match="--overwrite .* or --resume"):
+    with pytest.raises(ConfigError, match=r"--overwrite .* or --resume"):
         run_main(tiny_run / "main.yaml", progress=False, argv=["test"])
     run_main(tiny_run / "main.yaml", progress=False, argv=["test"], resume=True)
     assert (out / "ppo" / "seed_3" / "policy.pt").read_bytes() == before

@@ -35,8 +35,11 @@ __all__ = [
 def interval_text(low: float | None, high: float | None, *, low_open: bool = False,
                   high_open: bool = False) -> str:
     """The interval ``[low, high]`` as text (``None``: unbounded, open)."""
-    left = "-inf" if low is None else f"{low:g}"
-    right = "inf" if high is None else f"{high:g}"
+    def text(x: float) -> str:
+        return str(x) if isinstance(x, int) else f"{x:g}"
+
+    left = "-inf" if low is None else text(low)
+    right = "inf" if high is None else text(high)
     return (f"{'(' if low is None or low_open else '['}{left}, {right}"
             f"{')' if high is None or high_open else ']'}")
 
@@ -76,11 +79,11 @@ def check_number(value: object, key: str, low: float | None = None, high: float 
 
 def check_int(value: object, key: str, low: int = 1, high: int | None = None) -> int:
     """``value`` as an integer in ``[low, high]`` (booleans and floats are refused)."""
+    allowed = f"in {interval_text(low, high)}" if high is not None else f">= {low}"
     if isinstance(value, bool) or not isinstance(value, int):
-        raise ConfigError(f"{key}: must be an integer >= {low}, got {shown(value)}")
+        raise ConfigError(f"{key}: must be an integer {allowed}, got {shown(value)}")
     if value < low or (high is not None and value > high):
-        interval = interval_text(low, high)
-        raise ConfigError(f"{key}: must be an integer in {interval}, got {shown(value)}")
+        raise ConfigError(f"{key}: must be an integer {allowed}, got {shown(value)}")
     return value
 
 

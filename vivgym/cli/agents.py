@@ -139,9 +139,11 @@ def _evaluate(args: argparse.Namespace) -> int:
 def _main(args: argparse.Namespace) -> int:
     from vivgym.agents.main_job import run_main
 
-    changes = {"output": args.output} if args.output else {}
+    changes: dict = {"output": args.output} if args.output else {}
+    if args.seeds is not None:
+        changes["seeds"] = args.seeds
     run_main(args.config, progress=not args.no_progress, argv=args.argv,
-             overwrite=args.overwrite, **changes)
+             overwrite=args.overwrite, resume=args.resume, **changes)
     return 0
 
 
@@ -228,8 +230,13 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
     p.add_argument("config", nargs="?", default=None, help="main-job config "
                    "(default configs/main.yaml)")
     p.add_argument("--output", default=None, help="override the output folder")
+    p.add_argument("--seeds", type=int_in(0, MAX_SEED), nargs="+", default=None,
+                   help="override the training seeds (0 to 2**31-1 each)")
     p.add_argument("--overwrite", action="store_true",
                    help="replace a main-job run already in the output folder")
+    p.add_argument("--resume", action="store_true",
+                   help="continue a main-job run in the output folder: seeds already "
+                        "trained there are kept, the others trained")
     p.add_argument("--no-progress", action="store_true", help="no progress bars")
     p.set_defaults(run=_main)
 
