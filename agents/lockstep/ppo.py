@@ -140,7 +140,7 @@ def train_ppo(env_id: str, seeds: Sequence[int], settings: PPOSettings, *,
     env_kwargs : dict, optional
         Keyword changes of the environment configuration.
     progress : callable, optional
-        Called with the number of env steps per seed done by each update.
+        Called after each update with its env steps, every seed's counted.
 
     Returns
     -------
@@ -233,7 +233,7 @@ def train_ppo(env_id: str, seeds: Sequence[int], settings: PPOSettings, *,
         curve["steps"].append(done_steps)
         curve["amplitude"].append((amp / np.maximum(counted, 1)).tolist())
         if progress is not None:
-            progress(rows)
+            progress(S * rows)
     seconds = time.perf_counter() - start
     envs.close()
     return {"model": model, "norm": norm, "curve": curve, "seconds": seconds,

@@ -220,7 +220,7 @@ def train_sac(env_id: str, seeds: Sequence[int], settings: SACSettings, *,
             curve["amplitude"].append((amp / np.maximum(counted, 1)).tolist())
             amp[:], counted[:] = 0.0, 0.0
         if progress is not None:
-            progress(N)
+            progress(S * N)
     seconds = time.perf_counter() - start
     envs.close()
     return {"model": model, "norm": norm, "curve": curve, "seconds": seconds,
