@@ -1,10 +1,13 @@
 """The main job: does an adaptive damper pay, and can an RL agent learn to be one?
 
 ``vivgym main [configs/main.yaml]``: (1) the best fixed setting on the slow flow and an
-independent grid check of it, (2) PPO and SAC trained on the slow flow, (3) every policy —
-fixed nominal, best fixed, oracle adaptive, random, PPO, SAC — on the same seeded wind
-episodes on the slow flow and on the ROM, (4) the report (``report.md``, ``report.json``,
-PNGs) in the output folder, with the resolved configuration beside it.
+independent grid check of it, (2) PPO and SAC trained on the slow flow over every training
+seed of ``seeds``, in lockstep (:mod:`vivgym.agents.lockstep`; one folder per agent and
+seed), (3) every policy — fixed nominal, best fixed, oracle adaptive, random, and every seed
+of PPO and SAC — on the same seeded wind episodes on the slow flow and on the ROM, (4) the
+report (``report.md``, ``report.json``, PNGs: :mod:`vivgym.agents.report`) with the
+aggregates over seeds, the wall time of each stage and the machine, in the output folder
+with the resolved configuration beside it.
 """
 
 from __future__ import annotations

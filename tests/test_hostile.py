@@ -178,6 +178,8 @@ def cli_cases(tmp: Path) -> dict[str, tuple[list[str], str, list[str]]]:
                                   ["list.yaml", "expected a mapping"]),
         "YAML error in main config": (["main", str(tmp / "broken.yaml"), "--output", out],
                                       "main", ["broken.yaml", "not valid YAML"]),
+        "main --seeds -1": (["main", "--seeds", "0", "-1", "--output", out], "main",
+                            ["--seeds: must be an integer in [0, 2147483647]"]),
         "bad agent spec in main": (["main", str(tmp / "main_bad_agent.yaml"), "--output", out],
                                    "main", ["main_bad_agent.yaml", "agents[0].settings.n_envs",
                                             "must be an integer in [1, 4096]"]),
@@ -189,7 +191,7 @@ CLI_NAMES = sorted([
     "simulate --sigma nan", "evaluate --episodes 0", "evaluate --seed -1",
     "missing --best-fixed", "agent folder without config.yaml", "missing parameter file",
     "train --seed -1", "YAML error in agent spec", "main config is a list",
-    "YAML error in main config", "bad agent spec in main"])
+    "YAML error in main config", "bad agent spec in main", "main --seeds -1"])
 
 
 @pytest.mark.parametrize("case", CLI_NAMES)
