@@ -120,6 +120,9 @@ def parse_yaml(text: str, source: str = "<string>") -> Any:
         raise ConfigError(f"{source}: {exc}") from None
     except yaml.MarkedYAMLError as exc:
         problem = " ".join(str(exc.problem or exc.context or "invalid").split())
+        if "nesting depth" in problem:  # PyYAML >= 6.0.5 stops deep nesting while scanning
+            raise ConfigError(f"{source}: {_where(exc.problem_mark)}nested deeper than "
+                              f"{MAX_YAML_DEPTH} levels") from None
         raise ConfigError(f"{source}: not valid YAML: {_where(exc.problem_mark)}"
                           f"{problem}") from None
     except yaml.YAMLError as exc:
