@@ -1,5 +1,5 @@
 """The ``vivgym`` command line: ``vivgym modes | simulate | frc | compare | figure | bench |
-train | evaluate | main | sweep``."""
+train | evaluate | main | sweep | line``."""
 
 from __future__ import annotations
 
@@ -14,7 +14,7 @@ __all__ = ["build_parser", "main"]
 
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser with one subcommand per module of :mod:`vivgym.cli`."""
-    from vivgym.cli import agents, bench, compare, figure, frc, modes, simulate
+    from vivgym.cli import agents, bench, compare, figure, frc, line, modes, simulate
     from vivgym.cli.args import OneLineParser
 
     parser = OneLineParser(
@@ -22,7 +22,7 @@ def build_parser() -> argparse.ArgumentParser:
         description="Conductor-absorber-wake model: linear modes, ROM simulation, "
                     "frequency-response curves, benchmarks; RL agents and baselines.")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
-    for module in (modes, simulate, frc, compare, figure, bench):
+    for module in (modes, simulate, frc, compare, figure, bench, line):
         module.add_parser(sub)
     agents.add_parsers(sub)
     return parser

@@ -1,0 +1,115 @@
+"""Real lines in SI units: the catalog's stiffnesses, modes in Hz, lock-in, the line file."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from vivgym.cli.main import main
+from vivgym.errors import ConfigError
+from vivgym.lines import (
+    CONDUCTORS,
+    line_frequencies,
+    line_from_dict,
+    load_line,
+    lock_in,
+    taut_beam_frequency,
+)
+
+DRAKE = {"diameter": 0.02814, "mass": 1.628, "ea": 3.9e7, "rts": 140000.0}
+
+
+def drake(ei: float, span: float, fraction: float, **wind: float):
+    return line_from_dict({"conductor": {**DRAKE, "ei": ei}, "span": span,
+                           "tension": {"fraction_rts": fraction}, "wind": wind})
+
+
+@pytest.mark.parametrize("ei", [44.0, 1600.0])
+@pytest.mark.parametrize("span", [300.0, 400.0])
+@pytest.mark.parametrize("fraction", [0.20, 0.25])
+def test_modes_equal_the_taut_beam_closed_form(ei: float, span: float, fraction: float) -> None:
+    """The exact mode solver in Hz against f_n = n/(2L) sqrt(H/m) sqrt(1 + n²π²EI/(HL²))."""
+    line = drake(ei, span, fraction)
+    n = np.arange(1, 301)
+    np.testing.assert_allclose(line_frequencies(line, 300), taut_beam_frequency(line, n),
+                               rtol=1e-9, atol=0.0)
+
+
+def test_the_tension_parameter_of_a_real_span_is_in_the_thousands() -> None:
+    """s = L sqrt(H/(2EI)): about 900 with stuck strands, 5400 with slipping ones (Drake,
+    300 m, 20 % RTS), as the issue on real lines states."""
+    from vivgym.lines import tension_parameter
+
+    assert tension_parameter(drake(1600.0, 300.0, 0.2)) == pytest.approx(887.4, rel=1e-3)
+    assert tension_parameter(drake(44.0, 300.0, 0.2)) == pytest.approx(5351.0, rel=1e-3)
+
+
+def test_drakes_stranding_gives_its_published_sizes_and_stiffness_range() -> None:
+    """26 aluminium wires of 4.44 mm on 7 steel wires of 3.45 mm: the envelope is the
+    published 28.14 mm; EI between 44 (slipping) and 1600 N m² (stuck); EA near 3.9e7 N."""
+    c = CONDUCTORS["drake"]
+    assert c.stranded_diameter == pytest.approx(c.diameter, rel=2e-3)
+    assert c.ei_min == pytest.approx(44.0, rel=0.01)
+    assert c.ei_max == pytest.approx(1600.0, rel=0.01)
+    assert c.ea == pytest.approx(3.9e7, rel=0.06)
+    # the wires' mass (aluminium 2703, steel 7780 kg/m³) is the published mass less the lay
+    wires = sum(layer.area * (2703.0 if layer.modulus < 1e11 else 7780.0) for layer in c.layers)
+    assert 0.97 < wires / c.mass < 1.0
+
+
+@pytest.mark.parametrize("wind", [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0])
+def test_lock_in_names_the_mode_nearest_to_the_shedding_frequency(wind: float) -> None:
+    line = load_line("drake_300m")
+    result = lock_in(line, wind)
+    f_s = 0.2 * wind / 0.02814
+    assert result["shedding_hz"] == pytest.approx(f_s, rel=1e-12)
+    n = np.arange(1, 1000)
+    nearest = int(np.argmin(np.abs(taut_beam_frequency(line, n) - f_s))) + 1
+    assert result["mode"] == nearest
+    band = [m["mode"] for m in result["band"]]
+    assert nearest in band and all(abs(m["frequency_hz"] / f_s - 1) <= 0.05
+                                   for m in result["band"])
+    # neighbours about 1 % apart at 3 m/s (mode ~ 97)
+    if wind == 3.0:
+        assert 90 <= nearest <= 100
+        f = line_frequencies(line, nearest + 1)
+        assert f[nearest] / f[nearest - 1] - 1 == pytest.approx(1.0 / nearest, rel=0.05)
+
+
+@pytest.mark.parametrize(("data", "needle"), [
+    ({"conductor": {"catalog": "drake"}, "span": 300, "tension": {"fraction_rts": 0.2},
+      "sag": 3}, "sag: unknown key"),
+    ({"conductor": {"catalog": "hawk"}, "span": 300, "tension": {"fraction_rts": 0.2}},
+     "conductor.catalog: no conductor 'hawk'"),
+    ({"conductor": {"diameter": 0.03}, "span": 300, "tension": {"newtons": 1e4}},
+     "conductor: missing mass, ei, ea, rts"),
+    ({"conductor": {"catalog": "drake"}, "span": 300, "tension": {"fraction_rts": 1.2}},
+     "tension.fraction_rts: must be"),
+    ({"conductor": {"catalog": "drake"}, "span": 300,
+      "tension": {"fraction_rts": 0.2, "newtons": 1e4}}, "tension: give exactly one"),
+    ({"conductor": {"catalog": "drake"}, "span": 300, "tension": {"newtons": 2e5}},
+     "tension.newtons: must be"),
+    ({"conductor": {"catalog": "drake", "ei": 1e-3}, "span": 5000,
+      "tension": {"fraction_rts": 0.5}}, "tension parameter s"),
+    ({"conductor": {"catalog": "drake"}, "span": 300, "tension": {"fraction_rts": 0.2},
+      "wind": {"speed": 0}}, "wind.speed: must be"),
+])
+def test_line_files_are_validated(data: dict, needle: str) -> None:
+    with pytest.raises(ConfigError, match=needle.replace("(", r"\(").replace(")", r"\)")):
+        line_from_dict(data)
+
+
+def test_cli_modes_and_lockin_json(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["line", "modes", "drake_300m", "--count", "5", "--json"]) == 0
+    f = json.loads(capsys.readouterr().out)["frequency_hz"]
+    assert len(f) == 5 and f == sorted(f)
+    c = math.sqrt(28000.0 / 1.628)
+    assert f[0] == pytest.approx(c / 600.0, rel=1e-4)  # EI barely matters at mode 1
+    assert main(["line", "lockin", "drake_300m", "--wind", "3", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert set(data) >= {"mode", "frequency_hz", "shedding_hz"}
+    assert data["mode"] == lock_in(load_line("drake_300m"), 3.0)["mode"]
+    assert main(["line", "lockin", "drake_300m", "--wind", "99"]) == 2

@@ -1,0 +1,75 @@
+"""``vivgym line modes|lockin CONFIG``: a real span in SI units (:mod:`vivgym.lines`)."""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+
+from vivgym.cli.args import float_in, int_in, print_json
+from vivgym.lines.config import LIMITS
+from vivgym.lines.modes import MAX_MODES
+
+__all__ = ["add_parser"]
+
+
+def _line(args: argparse.Namespace):
+    from vivgym.lines.config import load_line
+
+    line = load_line(args.config)
+    if getattr(args, "wind", None) is not None:
+        line = dataclasses.replace(line, wind_speed=args.wind)
+    return line
+
+
+def _modes(args: argparse.Namespace) -> int:
+    from vivgym.lines.modes import line_frequencies, tension_parameter
+
+    line = _line(args)
+    f = line_frequencies(line, args.count)
+    if args.json:
+        print_json({"frequency_hz": [float(v) for v in f]}, indent=2)
+        return 0
+    print(f"{args.config}: L = {line.span:g} m, H = {line.tension:.6g} N, EI = {line.ei:.4g} "
+          f"N m², m = {line.mass:g} kg/m, s = {tension_parameter(line):.5g}")
+    for n, value in enumerate(f, start=1):
+        print(f"{n:>5} {value:>14.8f} Hz")
+    return 0
+
+
+def _lockin(args: argparse.Namespace) -> int:
+    from vivgym.lines.modes import lock_in
+
+    line = _line(args)
+    result = lock_in(line, band=args.band)
+    if args.json:
+        print_json({k: result[k] for k in ("mode", "frequency_hz", "shedding_hz")} |
+                   {"band": result["band"], "wind_speed": line.wind_speed}, indent=2)
+        return 0
+    print(f"{args.config}: wind {line.wind_speed:g} m/s sheds at {result['shedding_hz']:.4f} "
+          f"Hz (St = {line.strouhal:g}, D = {line.diameter * 1e3:.2f} mm); nearest mode "
+          f"{result['mode']} at {result['frequency_hz']:.4f} Hz")
+    print(f"modes within ±{100 * args.band:g} %: "
+          + ", ".join(f"{m['mode']} ({m['frequency_hz']:.3f} Hz)" for m in result["band"]))
+    return 0
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    """Register the ``line`` subcommand and its actions."""
+    parser = sub.add_parser("line", help="a real span in SI units: modes, lock-in",
+                            description=__doc__)
+    actions = parser.add_subparsers(dest="action", required=True, metavar="ACTION")
+    low, high = LIMITS["wind.speed"]
+    p = actions.add_parser("modes", help="natural frequencies in Hz")
+    p.add_argument("config", help="line file (e.g. drake_300m: configs/lines/drake_300m.yaml)")
+    p.add_argument("--count", type=int_in(1, MAX_MODES), default=10,
+                   help=f"number of modes, 1 to {MAX_MODES} (default 10)")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(run=_modes)
+    p = actions.add_parser("lockin", help="the mode nearest to the shedding frequency")
+    p.add_argument("config", help="line file")
+    p.add_argument("--wind", type=float_in(low, high), default=None,
+                   help=f"wind speed in m/s, {low:g} to {high:g} (default: the file's)")
+    p.add_argument("--band", type=float_in(0.0, 1.0), default=0.05,
+                   help="relative half-width of the listed band of modes (default 0.05)")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(run=_lockin)

@@ -1,0 +1,138 @@
+"""Stranded conductors: published data and the stiffnesses that follow from their stranding.
+
+A conductor is concentric layers of round wires. Its axial stiffness is the sum over wires,
+``EA = Σ E_w A_w`` (lay angles neglected, a few per cent stiffer than measured). Its bending
+stiffness is not one number: with the wires free to slip on each other every wire bends about
+its own axis, ``EI_min = Σ E_w π d_w⁴/64``; with them stuck the section bends as one,
+``EI_max = Σ E_w (π d_w⁴/64 + A_w r_w²/2)`` (a wire at radius ``r`` in a layer of wires spread
+round the circle contributes ``A r² cos²θ``, whose mean is ``A r²/2``). Real conductors sit
+between the two, nearer ``EI_min`` at the large amplitudes of vibration (EPRI, *Transmission
+Line Reference Book: Wind-Induced Conductor Motion* ("Orange Book"), 2nd ed., 2006, ch. 3).
+
+Data (diameter, mass per length, rated tensile strength, stranding) are the manufacturers'
+tables for ASTM B232 ACSR (e.g. Southwire, *Overhead Conductor Manual*, 2nd ed., 2007);
+moduli: aluminium 1350-H19 wire 68.9 GPa, galvanised steel core wire 200 GPa.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+__all__ = ["CONDUCTORS", "Conductor", "Layer", "conductor"]
+
+E_ALUMINIUM = 68.9e9
+E_STEEL = 200.0e9
+
+
+@dataclass(frozen=True)
+class Layer:
+    """``count`` wires of diameter ``wire`` [m] and modulus ``modulus`` [Pa] with their
+    centres at radius ``radius`` [m] (0 for a centre wire)."""
+
+    count: int
+    wire: float
+    modulus: float
+    radius: float
+
+    @property
+    def area(self) -> float:
+        """Cross-section of the layer's wires [m²]."""
+        return self.count * math.pi * self.wire**2 / 4.0
+
+
+def _layers(core: tuple[int, ...], core_wire: float, outer: tuple[int, ...],
+            outer_wire: float) -> tuple[Layer, ...]:
+    """Concentric layers: the steel core (centre wire, then layers of 6, 12, …), then the
+    aluminium layers, each touching the one below."""
+    layers, radius, top = [], 0.0, 0.0
+    for i, count in enumerate(core):
+        radius = 0.0 if i == 0 else top + core_wire / 2.0
+        layers.append(Layer(count, core_wire, E_STEEL, radius))
+        top = radius + core_wire / 2.0
+    for count in outer:
+        radius = top + outer_wire / 2.0
+        layers.append(Layer(count, outer_wire, E_ALUMINIUM, radius))
+        top = radius + outer_wire / 2.0
+    return tuple(layers)
+
+
+@dataclass(frozen=True)
+class Conductor:
+    """A stranded conductor.
+
+    Parameters
+    ----------
+    name : str
+        Code word.
+    diameter : float
+        Overall diameter ``D`` [m] (published).
+    mass : float
+        Mass per length ``m`` [kg/m] (published).
+    rts : float
+        Rated tensile strength [N] (published).
+    layers : tuple of Layer
+        The stranding, centre first.
+    source : str
+        Where the published numbers come from.
+    """
+
+    name: str
+    diameter: float
+    mass: float
+    rts: float
+    layers: tuple[Layer, ...]
+    source: str
+
+    @property
+    def ea(self) -> float:
+        """Axial stiffness ``Σ E A`` of the wires [N]."""
+        return sum(layer.modulus * layer.area for layer in self.layers)
+
+    @property
+    def ei_min(self) -> float:
+        """Bending stiffness with the wires free to slip, ``Σ E π d⁴/64`` [N m²]."""
+        return sum(layer.count * layer.modulus * math.pi * layer.wire**4 / 64.0
+                   for layer in self.layers)
+
+    @property
+    def ei_max(self) -> float:
+        """Bending stiffness with the wires stuck, ``Σ E (π d⁴/64 + A r²/2)`` [N m²]."""
+        return self.ei_min + sum(layer.modulus * layer.area * layer.radius**2 / 2.0
+                                 for layer in self.layers)
+
+    @property
+    def outer_wire(self) -> float:
+        """Diameter of the outer layer's wires ``d`` [m] (the Poffenberger–Swart ``d``)."""
+        return self.layers[-1].wire
+
+    @property
+    def outer_modulus(self) -> float:
+        """Modulus of the outer layer's wires ``E`` [Pa]."""
+        return self.layers[-1].modulus
+
+    @property
+    def stranded_diameter(self) -> float:
+        """Diameter of the stranding's outer envelope [m] (checks the published ``D``)."""
+        top = self.layers[-1]
+        return 2.0 * (top.radius + top.wire / 2.0)
+
+
+_TABLE = "ASTM B232 ACSR, manufacturer's table (Southwire Overhead Conductor Manual, 2007)"
+
+CONDUCTORS: dict[str, Conductor] = {
+    "drake": Conductor("drake", 0.02814, 1.628, 140.0e3,
+                       _layers((1, 6), 3.45e-3, (10, 16), 4.44e-3),
+                       f"ACSR Drake 795 kcmil 26/7; {_TABLE}"),
+}
+"""The catalog (``conductor: {catalog: drake}`` in a line file). Its stranding gives
+``EI_min`` = 43.9 N m², ``EI_max`` = 1598 N m² and ``EA`` = 4.08e7 N (tested).
+More conductors join it with their sources checked."""
+
+
+def conductor(name: str) -> Conductor:
+    """The catalog entry ``name`` (case-insensitive)."""
+    key = name.lower()
+    if key not in CONDUCTORS:
+        raise KeyError(f"no conductor {name!r} in the catalog (have: {', '.join(CONDUCTORS)})")
+    return CONDUCTORS[key]

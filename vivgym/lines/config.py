@@ -1,0 +1,156 @@
+"""A real line in SI units: the conductor, the span, its tension and the wind.
+
+A line file (YAML, validated here; every key below, nothing else)::
+
+    conductor: {catalog: drake}        # or {diameter: 0.02814, mass: 1.628, ei: 44.0,
+                                       #     ea: 3.9e7, rts: 140000}; catalog keys may be
+                                       #     overridden one by one, e.g. {catalog: drake, ei: 1600}
+    span: 300.0                        # m
+    tension: {fraction_rts: 0.20}      # or {newtons: 28000}
+    wind: {speed: 3.0, strouhal: 0.2, air_density: 1.204}   # m/s, -, kg/m³
+
+A catalog conductor's ``ei`` defaults to its ``EI_min`` (wires free to slip: the stiffness of
+a vibrating conductor, :mod:`vivgym.lines.catalog`) and its ``ea`` to the wires' ``Σ E A``.
+Dampers and the conductor's self-damping are not part of the line file yet.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+from vivgym.errors import ConfigError
+from vivgym.lines.catalog import CONDUCTORS
+from vivgym.validation import check_keys, check_mapping, check_number
+from vivgym.yamlio import load_yaml
+
+__all__ = ["LIMITS", "MAX_TENSION_PARAMETER", "Line", "line_from_dict", "load_line"]
+
+LIMITS: dict[str, tuple[float, float]] = {
+    "conductor.diameter": (1e-3, 0.2), "conductor.mass": (0.01, 50.0),
+    "conductor.ei": (1e-3, 1e7), "conductor.ea": (1e3, 1e10), "conductor.rts": (1e2, 1e8),
+    "span": (1.0, 5000.0), "tension.newtons": (1.0, 1e8),
+    "wind.speed": (0.05, 50.0), "wind.strouhal": (0.05, 0.5), "wind.air_density": (0.5, 2.0)}
+"""Bounds (inclusive) of every number of a line file, SI units; ``tension.fraction_rts`` is
+in ``(0, 1)``."""
+
+MAX_TENSION_PARAMETER = 1.0e6
+"""Largest ``s = L sqrt(H/(2 EI))`` accepted (the mode solver is checked to there)."""
+
+
+@dataclass(frozen=True)
+class Line:
+    """A conductor span in SI units.
+
+    Attributes
+    ----------
+    diameter : float
+        Conductor diameter ``D`` [m].
+    mass : float
+        Mass per length ``m`` [kg/m].
+    ei : float
+        Bending stiffness ``EI`` [N m²].
+    ea : float
+        Axial stiffness ``EA`` [N].
+    rts : float
+        Rated tensile strength [N].
+    span : float
+        Span length ``L`` [m].
+    tension : float
+        Horizontal tension ``H`` [N].
+    wind_speed : float
+        Wind speed ``U`` [m/s].
+    strouhal : float
+        Strouhal number ``St`` [-]: vortices shed at ``f_s = St U / D``.
+    air_density : float
+        ``ρ`` [kg/m³].
+    conductor : str
+        Catalog name, or ``""`` for a conductor given by its numbers.
+    """
+
+    diameter: float
+    mass: float
+    ei: float
+    ea: float
+    rts: float
+    span: float
+    tension: float
+    wind_speed: float = 3.0
+    strouhal: float = 0.2
+    air_density: float = 1.204
+    conductor: str = ""
+
+    def to_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+
+def _conductor(block: object) -> dict[str, Any]:
+    data = dict(check_mapping(block, "conductor"))
+    numbers = ("diameter", "mass", "ei", "ea", "rts")
+    check_keys(data, "conductor", optional=("catalog", *numbers))
+    out: dict[str, Any] = {"conductor": ""}
+    if "catalog" in data:
+        name = str(data.pop("catalog")).lower()
+        if name not in CONDUCTORS:
+            raise ConfigError(f"conductor.catalog: no conductor {name!r} (have: "
+                              f"{', '.join(CONDUCTORS)})")
+        entry = CONDUCTORS[name]
+        out.update(conductor=name, diameter=entry.diameter, mass=entry.mass,
+                   ei=entry.ei_min, ea=entry.ea, rts=entry.rts)
+    missing = [k for k in numbers if k not in data and k not in out]
+    if missing:
+        raise ConfigError(f"conductor: missing {', '.join(missing)} (or give catalog: NAME)")
+    for name in numbers:
+        value = data.get(name, out.get(name))
+        low, high = LIMITS[f"conductor.{name}"]
+        out[name] = check_number(value, f"conductor.{name}", low, high)
+    return out
+
+
+def _tension(block: object, rts: float) -> float:
+    data = check_mapping(block, "tension")
+    check_keys(data, "tension", optional=("fraction_rts", "newtons"))
+    if len(data) != 1:
+        raise ConfigError("tension: give exactly one of fraction_rts, newtons")
+    if "fraction_rts" in data:
+        fraction = check_number(data["fraction_rts"], "tension.fraction_rts", 0.0, 1.0,
+                                low_open=True, high_open=True)
+        return fraction * rts
+    return check_number(data["newtons"], "tension.newtons", LIMITS["tension.newtons"][0],
+                        rts, high_open=True)
+
+
+def line_from_dict(data: object, source: str = "line") -> Line:
+    """A validated :class:`Line` from a mapping (a line file's content)."""
+    try:
+        data = check_mapping(data, "")
+        check_keys(data, "", required=("conductor", "span", "tension"), optional=("wind",))
+        conductor = _conductor(data["conductor"])
+        span = check_number(data["span"], "span", *LIMITS["span"])
+        tension = _tension(data["tension"], conductor["rts"])
+        wind = dict(check_mapping(data.get("wind", {}), "wind"))
+        check_keys(wind, "wind", optional=("speed", "strouhal", "air_density"))
+        defaults = {"speed": 3.0, "strouhal": 0.2, "air_density": 1.204}
+        values = {k: check_number(wind.get(k, v), f"wind.{k}", *LIMITS[f"wind.{k}"])
+                  for k, v in defaults.items()}
+        line = Line(span=span, tension=tension, wind_speed=values["speed"],
+                    strouhal=values["strouhal"], air_density=values["air_density"],
+                    **conductor)
+        from vivgym.lines.modes import tension_parameter
+
+        s = tension_parameter(line)
+        if s > MAX_TENSION_PARAMETER:
+            raise ConfigError(f"span, tension, conductor.ei: the tension parameter s = L "
+                              f"sqrt(H/(2 EI)) = {s:.3g} exceeds {MAX_TENSION_PARAMETER:g}")
+    except ConfigError as exc:
+        raise ConfigError(f"{source}: {exc}") from None
+    return line
+
+
+def load_line(path: str | Path) -> Line:
+    """The :class:`Line` of a line file (module docstring); errors name the file and key."""
+    from vivgym.resources import resolve_config_path
+
+    source = resolve_config_path(path, "lines")
+    return line_from_dict(load_yaml(source), str(source))
