@@ -113,3 +113,48 @@ def test_cli_modes_and_lockin_json(capsys: pytest.CaptureFixture[str]) -> None:
     assert set(data) >= {"mode", "frequency_hz", "shedding_hz"}
     assert data["mode"] == lock_in(load_line("drake_300m"), 3.0)["mode"]
     assert main(["line", "lockin", "drake_300m", "--wind", "99"]) == 2
+
+
+def test_energy_balance_of_drake_at_3_m_s() -> None:
+    """Drake, 300 m, 28 kN, St = 0.2, 3 m/s, no damper, default constants: y_max of a few mm,
+    where wind power and self-damping balance; the Poffenberger–Swart stress and
+    π d E sqrt(m/EI) f y_max agree within 1 %."""
+    from vivgym.lines.energy_balance import energy_balance, self_damping_power, wind_power
+
+    line = line_from_dict({"conductor": {"catalog": "drake"}, "span": 300.0,
+                           "tension": {"newtons": 28000.0}, "wind": {"speed": 3.0}})
+    r = energy_balance(line)
+    assert 1e-3 < r["y_max_m"] < 1e-2
+    f = 0.2 * 3.0 / 0.02814
+    assert r["frequency_hz"] == pytest.approx(f, rel=1e-12)
+    pw, pd = wind_power(line, r["y_max_m"], f), self_damping_power(line, r["y_max_m"], f)
+    assert pw == pytest.approx(pd, rel=1e-9)
+    # the default k = D[mm]/sqrt(m RTS[kN]) and the CIGRE curve at the balance, by hand
+    k = 28.14 / math.sqrt(1.628 * 140.0)
+    y = r["y_max_m"]
+    x = y / 0.02814
+    by_hand = f**3 * 0.02814**4 * (-99.73 * x**3 + 101.62 * x**2 + 0.1627 * x + 0.2256)
+    assert by_hand == pytest.approx(k * y**2.44 * f**5.63 / 28.0**2.76, rel=1e-9)
+    d, e = 4.44e-3, 68.9e9
+    assert r["stress_pa"] == pytest.approx(
+        math.pi * d * e * math.sqrt(1.628 / line.ei) * f * y, rel=0.01)
+
+
+def test_bending_amplitude_and_stress_limits() -> None:
+    """For k x_b → 0 the boundary-layer shape makes K·Y_b the clamp-curvature stress exactly;
+    Y_b grows linearly with y_max."""
+    from vivgym.lines.stress import bending_amplitude, clamp_stress, poffenberger_swart
+
+    args = (0.5, 28000.0, 1.628, 44.0)  # 0.5 Hz: k x_b ≈ 2e-3
+    yb = bending_amplitude(0.01, *args)
+    assert bending_amplitude(0.02, *args) == pytest.approx(2 * yb, rel=1e-12)
+    sigma = poffenberger_swart(yb, 28000.0, 44.0, 4.44e-3, 68.9e9)
+    assert sigma == pytest.approx(clamp_stress(0.01, 0.5, 1.628, 44.0, 4.44e-3, 68.9e9),
+                                  rel=1e-5)
+
+
+def test_cli_ebm_json(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["line", "ebm", "drake_300m", "--wind", "3", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert set(data) >= {"y_max_m", "yb_m", "stress_pa", "frequency_hz"}
+    assert 1e-3 < data["y_max_m"] < 1e-2 and data["stress_pa"] > 0

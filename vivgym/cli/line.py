@@ -1,4 +1,4 @@
-"""``vivgym line modes|lockin CONFIG``: a real span in SI units (:mod:`vivgym.lines`)."""
+"""``vivgym line modes|lockin|ebm CONFIG``: a real span in SI units (:mod:`vivgym.lines`)."""
 
 from __future__ import annotations
 
@@ -53,9 +53,27 @@ def _lockin(args: argparse.Namespace) -> int:
     return 0
 
 
+def _ebm(args: argparse.Namespace) -> int:
+    from vivgym.lines.energy_balance import energy_balance
+
+    line = _line(args)
+    result = energy_balance(line)
+    if args.json:
+        print_json({k: result[k] for k in ("y_max_m", "yb_m", "stress_pa", "frequency_hz")}
+                   | {"wind_speed": line.wind_speed}, indent=2)
+        return 0
+    stress = result["stress_pa"]
+    print(f"{args.config}: energy balance at {line.wind_speed:g} m/s "
+          f"(f = {result['frequency_hz']:.3f} Hz): y_max = {1e3 * result['y_max_m']:.3f} mm "
+          f"({result['y_max_m'] / line.diameter:.3f} D), Y_b = {1e3 * result['yb_m']:.4f} mm, "
+          + (f"σ_a = {stress / 1e6:.2f} MPa" if stress is not None else
+             "σ_a: needs conductor.wire_diameter"))
+    return 0
+
+
 def add_parser(sub: argparse._SubParsersAction) -> None:
     """Register the ``line`` subcommand and its actions."""
-    parser = sub.add_parser("line", help="a real span in SI units: modes, lock-in",
+    parser = sub.add_parser("line", help="a real span in SI units: modes, lock-in, energy balance",
                             description=__doc__)
     actions = parser.add_subparsers(dest="action", required=True, metavar="ACTION")
     low, high = LIMITS["wind.speed"]
@@ -73,3 +91,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help="relative half-width of the listed band of modes (default 0.05)")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(run=_lockin)
+    p = actions.add_parser("ebm", help="energy-balance amplitude, bending amplitude, stress")
+    p.add_argument("config", help="line file")
+    p.add_argument("--wind", type=float_in(low, high), default=None,
+                   help=f"wind speed in m/s, {low:g} to {high:g} (default: the file's)")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(run=_ebm)

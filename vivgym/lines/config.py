@@ -8,10 +8,15 @@ A line file (YAML, validated here; every key below, nothing else)::
     span: 300.0                        # m
     tension: {fraction_rts: 0.20}      # or {newtons: 28000}
     wind: {speed: 3.0, strouhal: 0.2, air_density: 1.204}   # m/s, -, kg/m³
+    self_damping: {k: 1.864, l: 2.44, m: 5.63, n: 2.76}    # P_d = k y^l f^m / T^n (optional)
+
+The conductor block may also give ``wire_diameter`` and ``wire_modulus`` (outer wires, for the
+bending stress; a catalog conductor has them). ``self_damping``: Noiseux's (1991) exponents by
+default and ``k = D[mm]/sqrt(m[kg/m]·RTS[kN])`` (:mod:`vivgym.lines.energy_balance`).
 
 A catalog conductor's ``ei`` defaults to its ``EI_min`` (wires free to slip: the stiffness of
 a vibrating conductor, :mod:`vivgym.lines.catalog`) and its ``ea`` to the wires' ``Σ E A``.
-Dampers and the conductor's self-damping are not part of the line file yet.
+Dampers are not part of the line file yet.
 """
 
 from __future__ import annotations
@@ -30,6 +35,9 @@ __all__ = ["LIMITS", "MAX_TENSION_PARAMETER", "Line", "line_from_dict", "load_li
 LIMITS: dict[str, tuple[float, float]] = {
     "conductor.diameter": (1e-3, 0.2), "conductor.mass": (0.01, 50.0),
     "conductor.ei": (1e-3, 1e7), "conductor.ea": (1e3, 1e10), "conductor.rts": (1e2, 1e8),
+    "conductor.wire_diameter": (1e-4, 0.05), "conductor.wire_modulus": (1e9, 1e12),
+    "self_damping.k": (0.0, 1e6), "self_damping.l": (0.5, 5.0),
+    "self_damping.m": (0.5, 10.0), "self_damping.n": (0.0, 10.0),
     "span": (1.0, 5000.0), "tension.newtons": (1.0, 1e8),
     "wind.speed": (0.05, 50.0), "wind.strouhal": (0.05, 0.5), "wind.air_density": (0.5, 2.0)}
 """Bounds (inclusive) of every number of a line file, SI units; ``tension.fraction_rts`` is
@@ -67,6 +75,13 @@ class Line:
         ``ρ`` [kg/m³].
     conductor : str
         Catalog name, or ``""`` for a conductor given by its numbers.
+    wire_diameter : float or None
+        Outer wires' diameter ``d`` [m] (the bending stress needs it).
+    wire_modulus : float
+        Outer wires' modulus ``E`` [Pa].
+    self_damping : tuple
+        ``(k, l, m, n)`` of the power law ``P_d = k y^l f^m / T^n`` [W/m; y in m, f in Hz,
+        T in kN] (:mod:`vivgym.lines.energy_balance`).
     """
 
     diameter: float
@@ -80,6 +95,9 @@ class Line:
     strouhal: float = 0.2
     air_density: float = 1.204
     conductor: str = ""
+    wire_diameter: float | None = None
+    wire_modulus: float = 68.9e9
+    self_damping: tuple[float, float, float, float] = (0.0, 2.44, 5.63, 2.76)
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)
@@ -88,7 +106,8 @@ class Line:
 def _conductor(block: object) -> dict[str, Any]:
     data = dict(check_mapping(block, "conductor"))
     numbers = ("diameter", "mass", "ei", "ea", "rts")
-    check_keys(data, "conductor", optional=("catalog", *numbers))
+    wire = ("wire_diameter", "wire_modulus")
+    check_keys(data, "conductor", optional=("catalog", *numbers, *wire))
     out: dict[str, Any] = {"conductor": ""}
     if "catalog" in data:
         name = str(data.pop("catalog")).lower()
@@ -97,7 +116,8 @@ def _conductor(block: object) -> dict[str, Any]:
                               f"{', '.join(CONDUCTORS)})")
         entry = CONDUCTORS[name]
         out.update(conductor=name, diameter=entry.diameter, mass=entry.mass,
-                   ei=entry.ei_min, ea=entry.ea, rts=entry.rts)
+                   ei=entry.ei_min, ea=entry.ea, rts=entry.rts, wire_diameter=entry.outer_wire,
+                   wire_modulus=entry.outer_modulus)
     missing = [k for k in numbers if k not in data and k not in out]
     if missing:
         raise ConfigError(f"conductor: missing {', '.join(missing)} (or give catalog: NAME)")
@@ -105,7 +125,22 @@ def _conductor(block: object) -> dict[str, Any]:
         value = data.get(name, out.get(name))
         low, high = LIMITS[f"conductor.{name}"]
         out[name] = check_number(value, f"conductor.{name}", low, high)
+    for name in wire:
+        if name in data:
+            out[name] = check_number(data[name], f"conductor.{name}",
+                                     *LIMITS[f"conductor.{name}"])
     return out
+
+
+def _self_damping(block: object, conductor: dict[str, Any]) -> tuple[float, ...]:
+    """``(k, l, m, n)``; ``k`` defaults to ``D[mm]/sqrt(m[kg/m] RTS[kN])``."""
+    data = check_mapping(block, "self_damping")
+    check_keys(data, "self_damping", optional=("k", "l", "m", "n"))
+    k = conductor["diameter"] * 1e3 / (conductor["mass"] * conductor["rts"] * 1e-3) ** 0.5
+    defaults = {"k": k, "l": 2.44, "m": 5.63, "n": 2.76}
+    return tuple(check_number(data.get(name, value), f"self_damping.{name}",
+                              *LIMITS[f"self_damping.{name}"])
+                 for name, value in defaults.items())
 
 
 def _tension(block: object, rts: float) -> float:
@@ -125,7 +160,8 @@ def line_from_dict(data: object, source: str = "line") -> Line:
     """A validated :class:`Line` from a mapping (a line file's content)."""
     try:
         data = check_mapping(data, "")
-        check_keys(data, "", required=("conductor", "span", "tension"), optional=("wind",))
+        check_keys(data, "", required=("conductor", "span", "tension"),
+                   optional=("wind", "self_damping"))
         conductor = _conductor(data["conductor"])
         span = check_number(data["span"], "span", *LIMITS["span"])
         tension = _tension(data["tension"], conductor["rts"])
@@ -134,9 +170,10 @@ def line_from_dict(data: object, source: str = "line") -> Line:
         defaults = {"speed": 3.0, "strouhal": 0.2, "air_density": 1.204}
         values = {k: check_number(wind.get(k, v), f"wind.{k}", *LIMITS[f"wind.{k}"])
                   for k, v in defaults.items()}
+        damping = _self_damping(data.get("self_damping", {}), conductor)
         line = Line(span=span, tension=tension, wind_speed=values["speed"],
                     strouhal=values["strouhal"], air_density=values["air_density"],
-                    **conductor)
+                    self_damping=damping, **conductor)
         from vivgym.lines.modes import tension_parameter
 
         s = tension_parameter(line)
