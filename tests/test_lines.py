@@ -158,3 +158,58 @@ def test_cli_ebm_json(capsys: pytest.CaptureFixture[str]) -> None:
     data = json.loads(capsys.readouterr().out)
     assert set(data) >= {"y_max_m", "yb_m", "stress_pa", "frequency_hz"}
     assert 1e-3 < data["y_max_m"] < 1e-2 and data["stress_pa"] > 0
+
+
+BASE = {"conductor": {"catalog": "drake"}, "span": 300.0, "tension": {"fraction_rts": 0.2}}
+
+
+def _damper(*branches: tuple[float, float], position: float = 150.0, clamp: float = 5.0):
+    return dict(BASE, dampers=[{"position": position, "clamp_mass": clamp, "branches": [
+        {"mass": m, "frequency": f, "damping_ratio": 0.05} for m, f in branches]}])
+
+
+def test_a_damper_at_midspan_leaves_the_antisymmetric_modes_alone() -> None:
+    """Modes with a node at midspan do not move the damper there: exactly the bare ones."""
+    bare = line_frequencies(line_from_dict(BASE), 40)
+    damped = line_frequencies(line_from_dict(_damper((4.0, 10.0))), 40)
+    np.testing.assert_allclose(damped[[1, 3, 5, 7]], bare[[1, 3, 5, 7]], rtol=1e-12)
+    assert damped[0] < bare[0]  # the clamp mass lowers the first (symmetric) mode
+
+
+def test_two_equal_branches_are_one_branch_of_their_mass_plus_a_mode_at_their_resonance(
+        ) -> None:
+    """Two identical branches at one clamp: their antisymmetric motion does not touch the
+    conductor (a mode at exactly their resonance); the rest is one branch of twice the mass."""
+    one = line_frequencies(line_from_dict(_damper((4.0, 10.0), position=37.0)), 60)
+    two = line_frequencies(line_from_dict(_damper((2.0, 10.0), (2.0, 10.0), position=37.0)),
+                           61)
+    np.testing.assert_allclose(np.sort(np.append(one, 10.0)), two, rtol=1e-9)
+
+
+def test_damper_branches_map_to_the_models_absorbers() -> None:
+    """α2 = M/(mL), resonance sqrt(k/α2) = 2π f T0, damping ratio c/(2 sqrt(k α2)) = ζ."""
+    from vivgym.lines import time_scale
+    from vivgym.lines.dampers import model_absorbers
+
+    line = line_from_dict(_damper((4.0, 10.0), (1.5, 30.0)))
+    a = model_absorbers(line.dampers, line.span, line.mass, line.ei)
+    t0 = time_scale(line)
+    assert [x.xi for x in a] == [0.5, 0.5]
+    assert a[0].alpha1 == pytest.approx(5.0 / (1.628 * 300.0)) and a[1].alpha1 == 0.0
+    assert a[1].alpha2 == pytest.approx(1.5 / (1.628 * 300.0))
+    assert math.sqrt(a[1].k / a[1].alpha2) == pytest.approx(2 * math.pi * 30.0 * t0)
+    assert a[1].c / (2 * math.sqrt(a[1].k * a[1].alpha2)) == pytest.approx(0.05)
+
+
+@pytest.mark.parametrize(("dampers", "needle"), [
+    ([{"position": 0.0, "branches": [{"mass": 1, "frequency": 10}]}], r"dampers\[0\]\.position"),
+    ([{"position": 1.0, "branches": []}], r"dampers\[0\]\.branches: a list of 1 to 8"),
+    ([{"position": 1.0, "branches": [{"mass": 1}]}], r"branches\[0\]\.frequency: missing"),
+    ([{"position": 1.0, "branches": [{"mass": -1, "frequency": 3}]}],
+     r"branches\[0\]\.mass: must be"),
+    ([{"position": 1.0, "clamp": 1, "branches": [{"mass": 1, "frequency": 3}]}],
+     r"dampers\[0\]\.clamp: unknown key"),
+])
+def test_dampers_are_validated(dampers: list, needle: str) -> None:
+    with pytest.raises(ConfigError, match=needle):
+        line_from_dict(dict(BASE, dampers=dampers))

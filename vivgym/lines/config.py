@@ -16,7 +16,8 @@ default and ``k = D[mm]/sqrt(m[kg/m]·RTS[kN])`` (:mod:`vivgym.lines.energy_bala
 
 A catalog conductor's ``ei`` defaults to its ``EI_min`` (wires free to slip: the stiffness of
 a vibrating conductor, :mod:`vivgym.lines.catalog`) and its ``ea`` to the wires' ``Σ E A``.
-Dampers are not part of the line file yet.
+``dampers``: Stockbridge dampers, each a clamp mass and suspended branches
+(:mod:`vivgym.lines.dampers`); they enter the modes, not yet the energy balance.
 """
 
 from __future__ import annotations
@@ -27,6 +28,7 @@ from typing import Any
 
 from vivgym.errors import ConfigError
 from vivgym.lines.catalog import CONDUCTORS
+from vivgym.lines.dampers import parse_dampers
 from vivgym.validation import check_keys, check_mapping, check_number
 from vivgym.yamlio import load_yaml
 
@@ -82,6 +84,8 @@ class Line:
     self_damping : tuple
         ``(k, l, m, n)`` of the power law ``P_d = k y^l f^m / T^n`` [W/m; y in m, f in Hz,
         T in kN] (:mod:`vivgym.lines.energy_balance`).
+    dampers : tuple of Damper
+        Stockbridge dampers (:mod:`vivgym.lines.dampers`).
     """
 
     diameter: float
@@ -98,6 +102,7 @@ class Line:
     wire_diameter: float | None = None
     wire_modulus: float = 68.9e9
     self_damping: tuple[float, float, float, float] = (0.0, 2.44, 5.63, 2.76)
+    dampers: tuple = ()
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)
@@ -161,7 +166,7 @@ def line_from_dict(data: object, source: str = "line") -> Line:
     try:
         data = check_mapping(data, "")
         check_keys(data, "", required=("conductor", "span", "tension"),
-                   optional=("wind", "self_damping"))
+                   optional=("wind", "self_damping", "dampers"))
         conductor = _conductor(data["conductor"])
         span = check_number(data["span"], "span", *LIMITS["span"])
         tension = _tension(data["tension"], conductor["rts"])
@@ -171,9 +176,10 @@ def line_from_dict(data: object, source: str = "line") -> Line:
         values = {k: check_number(wind.get(k, v), f"wind.{k}", *LIMITS[f"wind.{k}"])
                   for k, v in defaults.items()}
         damping = _self_damping(data.get("self_damping", {}), conductor)
+        dampers = parse_dampers(data.get("dampers", []), span)
         line = Line(span=span, tension=tension, wind_speed=values["speed"],
                     strouhal=values["strouhal"], air_density=values["air_density"],
-                    self_damping=damping, **conductor)
+                    self_damping=damping, dampers=dampers, **conductor)
         from vivgym.lines.modes import tension_parameter
 
         s = tension_parameter(line)

@@ -4,7 +4,8 @@ The conductor is the paper's pinned tensioned beam, ``EI W'''' − H W'' + m Ẅ
 ``0 < x < L``. With ``ξ = x/L`` and ``τ = t/T₀``, ``T₀ = L² sqrt(m/EI)``, it is the
 dimensionless ``Y'''' − 2s² Y'' − ω² Y = 0`` of :mod:`vivgym.physics.modes` with the tension
 parameter ``s = L sqrt(H/(2 EI))``, so the frequencies in Hz are ``f = ω/(2π T₀)``: those of
-the exact mode solver, the one the paper's model uses. Without dampers they are the closed form
+the exact mode solver, the one the paper's model uses. Dampers (:mod:`vivgym.lines.dampers`)
+enter as the model's absorbers. Without them the frequencies are the closed form
 ``f_n = n/(2L) sqrt(H/m) sqrt(1 + n²π² EI/(H L²))`` (tested to 1e-9).
 Derivation and sources: ``docs/lines.md``.
 """
@@ -18,6 +19,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from vivgym.lines.config import Line
+from vivgym.lines.dampers import model_absorbers
 from vivgym.physics.modes import natural_frequencies
 
 __all__ = ["MAX_MODES", "line_frequencies", "lock_in", "shedding_frequency",
@@ -46,10 +48,12 @@ def taut_beam_frequency(line: Line, n: int | NDArray) -> NDArray[np.float64]:
 
 
 def line_frequencies(line: Line, count: int) -> NDArray[np.float64]:
-    """The lowest ``count`` natural frequencies [Hz], ascending, by the exact mode solver."""
+    """The lowest ``count`` natural frequencies [Hz], ascending, by the exact mode solver,
+    with the line's dampers (each branch one absorber: :mod:`vivgym.lines.dampers`)."""
     if not 1 <= count <= MAX_MODES:
         raise ValueError(f"count: must be in [1, {MAX_MODES}], got {count}")
-    omega = natural_frequencies(tension_parameter(line), (), count)
+    absorbers = model_absorbers(line.dampers, line.span, line.mass, line.ei)
+    omega = natural_frequencies(tension_parameter(line), absorbers, count)
     return omega / (2.0 * math.pi * time_scale(line))
 
 

@@ -1,0 +1,100 @@
+"""Stockbridge dampers on a real span, and their place in the paper's absorber model.
+
+A Stockbridge damper is a clamp on the conductor carrying two (or more) suspended masses on
+messenger cables: each suspended mass with its cable is a *branch* with its own resonance. In
+a line file::
+
+    dampers:
+      - position: 1.2                  # m from the span's end
+        clamp_mass: 0.8                # kg, moves with the conductor
+        branches:                      # each: suspended mass [kg], resonance [Hz], damping ratio
+          - {mass: 1.6, frequency: 9.0, damping_ratio: 0.05}
+          - {mass: 1.0, frequency: 28.0, damping_ratio: 0.05}
+
+Each branch becomes one absorber of the model (:class:`vivgym.params.Absorber`) at
+``ξ = position/L``: suspended mass ``α2 = M_b/(m L)``, stiffness ``k = α2 ω_b²`` and dashpot
+``c = 2 ζ α2 ω_b`` with ``ω_b = 2π f_b T₀`` (``T₀ = L² sqrt(m/EI)``), so that its resonance is
+``f_b`` and its damping ratio ``ζ``; the clamp mass is the first branch's in-span mass
+``α1 = M_c/(m L)``. (Check: ``k = K L³/EI`` with ``K = M_b (2π f_b)²``, as the model scales
+springs.)
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from vivgym.errors import ConfigError
+from vivgym.params import Absorber
+from vivgym.validation import check_keys, check_mapping, check_number
+
+__all__ = ["MAX_BRANCHES", "MAX_DAMPERS", "Branch", "Damper", "model_absorbers",
+           "parse_dampers"]
+
+MAX_DAMPERS, MAX_BRANCHES = 20, 8
+
+
+@dataclass(frozen=True)
+class Branch:
+    """A suspended mass [kg] on its messenger, with its resonance [Hz] and damping ratio."""
+
+    mass: float
+    frequency: float
+    damping_ratio: float
+
+
+@dataclass(frozen=True)
+class Damper:
+    """A damper at ``position`` [m] from the span's end, clamp mass [kg], its branches."""
+
+    position: float
+    clamp_mass: float
+    branches: tuple[Branch, ...]
+
+
+def parse_dampers(data: object, span: float) -> tuple[Damper, ...]:
+    """Validated dampers of a line file's ``dampers`` list (errors name ``dampers[i]…``)."""
+    if not isinstance(data, list):
+        raise ConfigError("dampers: expected a list of {position, clamp_mass, branches}")
+    if len(data) > MAX_DAMPERS:
+        raise ConfigError(f"dampers: at most {MAX_DAMPERS}, got {len(data)}")
+    out = []
+    for i, block in enumerate(data):
+        key = f"dampers[{i}]"
+        block = check_mapping(block, key)
+        check_keys(block, key, required=("position", "branches"), optional=("clamp_mass",))
+        position = check_number(block["position"], f"{key}.position", 0.0, span,
+                                low_open=True, high_open=True)
+        clamp = check_number(block.get("clamp_mass", 0.0), f"{key}.clamp_mass", 0.0, 1000.0)
+        branches = block["branches"]
+        if not isinstance(branches, list) or not 1 <= len(branches) <= MAX_BRANCHES:
+            raise ConfigError(f"{key}.branches: a list of 1 to {MAX_BRANCHES} "
+                              "{mass, frequency, damping_ratio}")
+        parsed = []
+        for j, b in enumerate(branches):
+            bkey = f"{key}.branches[{j}]"
+            b = check_mapping(b, bkey)
+            check_keys(b, bkey, required=("mass", "frequency"), optional=("damping_ratio",))
+            parsed.append(Branch(
+                check_number(b["mass"], f"{bkey}.mass", 0.0, 1000.0, low_open=True),
+                check_number(b["frequency"], f"{bkey}.frequency", 0.0, 1000.0, low_open=True),
+                check_number(b.get("damping_ratio", 0.0), f"{bkey}.damping_ratio", 0.0, 2.0)))
+        out.append(Damper(position, clamp, tuple(parsed)))
+    return tuple(out)
+
+
+def model_absorbers(dampers: tuple[Damper, ...], span: float, mass: float, ei: float
+                    ) -> tuple[Absorber, ...]:
+    """The model's absorbers (one per branch, module docstring) of ``dampers`` on a span of
+    length ``span`` [m], conductor mass ``mass`` [kg/m] and bending stiffness ``ei``."""
+    t0 = span**2 * math.sqrt(mass / ei)
+    out = []
+    for d in dampers:
+        for j, b in enumerate(d.branches):
+            alpha2 = b.mass / (mass * span)
+            omega = 2.0 * math.pi * b.frequency * t0
+            out.append(Absorber(xi=d.position / span,
+                                alpha1=d.clamp_mass / (mass * span) if j == 0 else 0.0,
+                                alpha2=alpha2, k=alpha2 * omega**2, gamma=0.0,
+                                c=2.0 * b.damping_ratio * alpha2 * omega))
+    return tuple(out)
