@@ -213,3 +213,42 @@ def test_damper_branches_map_to_the_models_absorbers() -> None:
 def test_dampers_are_validated(dampers: list, needle: str) -> None:
     with pytest.raises(ConfigError, match=needle):
         line_from_dict(dict(BASE, dampers=dampers))
+
+
+def test_a_branch_at_its_resonance_dissipates_m_omega_cubed_x_squared_over_4_zeta() -> None:
+    """Base-driven mass-spring-dashpot at ω = ω_b: Im S = M ω²/(2ζ), so P = M ω³ X²/(4ζ);
+    without damping nothing is dissipated at any frequency."""
+    from vivgym.lines.dampers import Branch, Damper, damper_power
+
+    damper = Damper(1.0, 0.7, (Branch(1.6, 9.0, 0.08),))
+    omega = 2 * math.pi * 9.0
+    assert damper_power(damper, 9.0, 2e-3) == pytest.approx(
+        1.6 * omega**3 * 4e-6 / (4 * 0.08), rel=1e-9)
+    lossless = Damper(1.0, 0.7, (Branch(1.6, 9.0, 0.0), Branch(1.0, 28.0, 0.0)))
+    for f in (3.0, 9.0 + 1e-3, 20.0, 50.0):
+        assert damper_power(lossless, f, 1e-3) == pytest.approx(0.0, abs=1e-12)
+
+
+def test_a_stockbridge_damper_lowers_the_energy_balance_amplitude() -> None:
+    from vivgym.lines.energy_balance import (
+        dampers_power,
+        energy_balance,
+        self_damping_power,
+        wind_power,
+    )
+
+    damper = [{"position": 1.2, "clamp_mass": 0.8, "branches": [
+        {"mass": 1.6, "frequency": 9.0, "damping_ratio": 0.1},
+        {"mass": 1.0, "frequency": 28.0, "damping_ratio": 0.1}]}]
+    bare, damped = line_from_dict(BASE), line_from_dict(dict(BASE, dampers=damper))
+    for wind in (1.0, 3.0, 5.0):
+        a, b = energy_balance(bare, wind), energy_balance(damped, wind)
+        assert b["y_max_m"] < a["y_max_m"] and b["stress_pa"] < a["stress_pa"]
+        y, f = b["y_max_m"], b["frequency_hz"]
+        assert wind_power(damped, y, f) == pytest.approx(
+            self_damping_power(damped, y, f) + dampers_power(damped, y, f), rel=1e-9)
+    # a damper at a node of the standing wave does nothing
+    f = 0.2 * 3.0 / 0.02814
+    node = math.pi / (2 * math.pi * f * math.sqrt(1.628 / 28000.0))
+    at_node = line_from_dict(dict(BASE, dampers=[dict(damper[0], position=node)]))
+    assert dampers_power(at_node, 5e-3, f) == pytest.approx(0.0, abs=1e-12)

@@ -17,7 +17,7 @@ default and ``k = D[mm]/sqrt(m[kg/m]·RTS[kN])`` (:mod:`vivgym.lines.energy_bala
 A catalog conductor's ``ei`` defaults to its ``EI_min`` (wires free to slip: the stiffness of
 a vibrating conductor, :mod:`vivgym.lines.catalog`) and its ``ea`` to the wires' ``Σ E A``.
 ``dampers``: Stockbridge dampers, each a clamp mass and suspended branches
-(:mod:`vivgym.lines.dampers`); they enter the modes, not yet the energy balance.
+(:mod:`vivgym.lines.dampers`); they enter the modes and the energy balance.
 """
 
 from __future__ import annotations

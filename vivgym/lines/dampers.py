@@ -28,8 +28,8 @@ from vivgym.errors import ConfigError
 from vivgym.params import Absorber
 from vivgym.validation import check_keys, check_mapping, check_number
 
-__all__ = ["MAX_BRANCHES", "MAX_DAMPERS", "Branch", "Damper", "model_absorbers",
-           "parse_dampers"]
+__all__ = ["MAX_BRANCHES", "MAX_DAMPERS", "Branch", "Damper", "damper_power",
+           "dynamic_stiffness", "model_absorbers", "parse_dampers"]
 
 MAX_DAMPERS, MAX_BRANCHES = 20, 8
 
@@ -98,3 +98,23 @@ def model_absorbers(dampers: tuple[Damper, ...], span: float, mass: float, ei: f
                                 alpha2=alpha2, k=alpha2 * omega**2, gamma=0.0,
                                 c=2.0 * b.damping_ratio * alpha2 * omega))
     return tuple(out)
+
+
+def dynamic_stiffness(damper: Damper, frequency: float) -> complex:
+    """``S(ω)`` [N/m]: the force the conductor applies to the damper per unit displacement of
+    the clamp, ``X e^{iωt}``. A branch (mass ``M``, spring ``K = M ω_b²``, dashpot
+    ``C = 2 ζ M ω_b``) gives ``−(K + iωC) M ω² / (K + iωC − M ω²)``, the clamp ``−M_c ω²``."""
+    omega = 2.0 * math.pi * frequency
+    total = complex(-damper.clamp_mass * omega**2)
+    for b in damper.branches:
+        wb = 2.0 * math.pi * b.frequency
+        spring = complex(b.mass * wb**2, omega * 2.0 * b.damping_ratio * b.mass * wb)
+        total += -spring * b.mass * omega**2 / (spring - b.mass * omega**2)
+    return total
+
+
+def damper_power(damper: Damper, frequency: float, amplitude: float) -> float:
+    """Mean power [W] the damper dissipates when its clamp moves ``amplitude`` [m, zero to
+    peak] at ``frequency`` [Hz]: ``½ ω X² Im S(ω)``."""
+    omega = 2.0 * math.pi * frequency
+    return 0.5 * omega * amplitude**2 * dynamic_stiffness(damper, frequency).imag

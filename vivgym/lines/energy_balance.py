@@ -12,22 +12,27 @@ At the shedding frequency ``f = St U / D`` the conductor vibrates at the amplitu
   "Similarity laws of the internal damping of stranded cables in transverse vibrations",
   IEEE Trans. Power Delivery 7(3), 1992) and ``k = D[mm]/sqrt(m[kg/m]·RTS[kN])`` by default.
 
-Dampers are not included yet. The root is bracketed on ``0 < y ≤ 1.05 D``, where ``fnc``
-has fallen below zero.
+- each damper's dissipation ``½ ω X² Im S(ω)`` (:func:`vivgym.lines.dampers.damper_power`,
+  ``S`` its dynamic stiffness) with its clamp moving ``X = y |sin k x_d|`` on the standing
+  wave of wavenumber ``k = 2π f sqrt(m/H)``, spread over the span (``/L``).
+
+The root is bracketed on ``0 < y ≤ 1.05 D``, where ``fnc`` has fallen below zero.
 """
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import scipy.optimize
 
 from vivgym.lines.config import Line
+from vivgym.lines.dampers import damper_power
 from vivgym.lines.modes import shedding_frequency
 from vivgym.lines.stress import bending_amplitude, clamp_stress, poffenberger_swart
 
-__all__ = ["CIGRE_FNC", "energy_balance", "reduced_wind_power", "self_damping_power",
-           "wind_power"]
+__all__ = ["CIGRE_FNC", "dampers_power", "energy_balance", "reduced_wind_power",
+           "self_damping_power", "wind_power"]
 
 CIGRE_FNC = (-99.73, 101.62, 0.1627, 0.2256)
 """Coefficients of ``x³, x², x, 1`` of the CIGRE reduced power curve ``fnc(x)``."""
@@ -50,8 +55,16 @@ def self_damping_power(line: Line, y: float, frequency: float) -> float:
     return k * y**l_ * frequency**m / (line.tension * 1e-3) ** n
 
 
+def dampers_power(line: Line, y: float, frequency: float) -> float:
+    """The dampers' dissipation per metre of span [W/m] at antinode amplitude ``y``."""
+    k = 2.0 * math.pi * frequency * math.sqrt(line.mass / line.tension)
+    return sum(damper_power(d, frequency, y * abs(math.sin(k * d.position)))
+               for d in line.dampers) / line.span
+
+
 def energy_balance(line: Line, wind_speed: float | None = None) -> dict[str, Any]:
-    """The steady amplitude where wind power and self-damping balance, with its bending.
+    """The steady amplitude where the wind's power and the dissipation (self-damping and
+    dampers) balance, with its bending.
 
     Returns
     -------
@@ -63,7 +76,8 @@ def energy_balance(line: Line, wind_speed: float | None = None) -> dict[str, Any
     f = shedding_frequency(line, wind_speed)
 
     def residual(y: float) -> float:
-        return wind_power(line, y, f) - self_damping_power(line, y, f)
+        return (wind_power(line, y, f) - self_damping_power(line, y, f)
+                - dampers_power(line, y, f))
 
     top = 1.05 * line.diameter
     tiny = 1e-9 * line.diameter
