@@ -38,6 +38,16 @@ def test_modes_equal_the_taut_beam_closed_form(ei: float, span: float, fraction:
                                rtol=1e-9, atol=0.0)
 
 
+def test_modes_to_mode_300_at_s_of_twenty_thousand() -> None:
+    """A 1000 m span at 25 % RTS with slipping strands: s = 1.99e4, still exact to 1e-9."""
+    from vivgym.lines import tension_parameter
+
+    line = drake(44.0, 1000.0, 0.25)
+    assert tension_parameter(line) == pytest.approx(1.994e4, rel=1e-3)
+    np.testing.assert_allclose(line_frequencies(line, 300),
+                               taut_beam_frequency(line, np.arange(1, 301)), rtol=1e-9)
+
+
 def test_the_tension_parameter_of_a_real_span_is_in_the_thousands() -> None:
     """s = L sqrt(H/(2EI)): about 900 with stuck strands, 5400 with slipping ones (Drake,
     300 m, 20 % RTS), as the issue on real lines states."""
