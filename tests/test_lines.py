@@ -262,3 +262,17 @@ def test_a_stockbridge_damper_lowers_the_energy_balance_amplitude() -> None:
     node = math.pi / (2 * math.pi * f * math.sqrt(1.628 / 28000.0))
     at_node = line_from_dict(dict(BASE, dampers=[dict(damper[0], position=node)]))
     assert dampers_power(at_node, 5e-3, f) == pytest.approx(0.0, abs=1e-12)
+
+
+def test_cli_sweep_json_and_plot(tmp_path, capsys: pytest.CaptureFixture[str]) -> None:
+    plot = tmp_path / "sweep.png"
+    assert main(["line", "sweep", "drake_300m_damper", "--wind-min", "1", "--wind-max", "7",
+                 "--points", "4", "--plot", str(plot), "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["wind_speed"] == [1.0, 3.0, 5.0, 7.0]
+    rows = data["energy_balance"]
+    line = load_line("drake_300m_damper")
+    assert rows["mode"] == [lock_in(line, u)["mode"] for u in (1.0, 3.0, 5.0, 7.0)]
+    assert all(0 < y < 1 for y in rows["y_max_over_d"])
+    assert plot.stat().st_size > 10_000
+    assert main(["line", "sweep", "drake_300m", "--wind-min", "5", "--wind-max", "2"]) == 2

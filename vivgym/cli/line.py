@@ -1,4 +1,4 @@
-"""``vivgym line modes|lockin|ebm CONFIG``: a real span in SI units (:mod:`vivgym.lines`)."""
+"""``vivgym line modes|lockin|ebm|sweep CONFIG``: a real span in SI units (:mod:`vivgym.lines`)."""
 
 from __future__ import annotations
 
@@ -6,6 +6,7 @@ import argparse
 import dataclasses
 
 from vivgym.cli.args import float_in, int_in, print_json
+from vivgym.errors import ConfigError
 from vivgym.lines.config import LIMITS
 from vivgym.lines.modes import MAX_MODES
 
@@ -71,6 +72,36 @@ def _ebm(args: argparse.Namespace) -> int:
     return 0
 
 
+def _sweep(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    from vivgym.lines.sweep import plot_sweeps, wind_sweep
+
+    if args.wind_min > args.wind_max:
+        raise ConfigError(f"--wind-min: must be <= --wind-max ({args.wind_max:g}), got "
+                          f"{args.wind_min:g}")
+    line = _line(args)
+    sweep = wind_sweep(line, args.wind_min, args.wind_max, args.points)
+    if args.plot:
+        plot_sweeps(Path(args.plot), {Path(args.config).stem: sweep}, line.diameter)
+    if args.json:
+        print_json(sweep, indent=2)
+        return 0
+    rows = sweep["energy_balance"]
+    print(f"{args.config}: energy balance against wind speed ({sweep['models']})")
+    print(f"{'U [m/s]':>8} {'mode':>5} {'f_s [Hz]':>9} {'y_max [mm]':>11} {'y/D':>7} "
+          f"{'Y_b [mm]':>9} {'σ_a [MPa]':>10}")
+    for i, u in enumerate(sweep["wind_speed"]):
+        stress = rows["stress_pa"][i]
+        print(f"{u:>8.3f} {rows['mode'][i]:>5} {rows['shedding_hz'][i]:>9.3f} "
+              f"{1e3 * rows['y_max_m'][i]:>11.4f} {rows['y_max_over_d'][i]:>7.4f} "
+              f"{1e3 * rows['yb_m'][i]:>9.4f} "
+              f"{'' if stress is None else f'{stress / 1e6:>10.3f}'}")
+    if args.plot:
+        print(f"plot: {args.plot}")
+    return 0
+
+
 def add_parser(sub: argparse._SubParsersAction) -> None:
     """Register the ``line`` subcommand and its actions."""
     parser = sub.add_parser("line", help="a real span in SI units: modes, lock-in, energy balance",
@@ -97,3 +128,14 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help=f"wind speed in m/s, {low:g} to {high:g} (default: the file's)")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(run=_ebm)
+    p = actions.add_parser("sweep", help="lock-in mode, amplitude and stress against wind")
+    p.add_argument("config", help="line file")
+    p.add_argument("--wind-min", type=float_in(low, high), default=1.0,
+                   help=f"lowest wind speed in m/s, {low:g} to {high:g} (default 1)")
+    p.add_argument("--wind-max", type=float_in(low, high), default=7.0,
+                   help=f"highest wind speed in m/s, {low:g} to {high:g} (default 7)")
+    p.add_argument("--points", type=int_in(2, 1000), default=25,
+                   help="wind speeds, 2 to 1000 (default 25)")
+    p.add_argument("--plot", default=None, help="write a PNG of amplitude and stress here")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(run=_sweep)
