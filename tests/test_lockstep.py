@@ -205,3 +205,13 @@ def test_settings_are_validated() -> None:
         load_settings("ppo", {"net_arch": [0]})
     with pytest.raises(ConfigError, match="algo must be one of"):
         load_settings("dqn", {})
+
+
+def test_ppo_folds_every_returned_observation_into_the_statistics_once() -> None:
+    """SB3's VecNormalize counts the reset observations and every step's once: 1 + T·updates
+    per copy."""
+    settings = PPOSettings(n_timesteps=256, n_envs=4, n_steps=32, n_epochs=1, batch_size=64,
+                           net_arch=[8])
+    out = train_ppo(SLOW, [0, 1], settings, env_kwargs=QUICK)
+    updates = 256 // (4 * 32)
+    np.testing.assert_allclose(out["norm"].count, 1e-4 + 4 * (1 + 32 * updates))

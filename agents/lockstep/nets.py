@@ -18,7 +18,7 @@ from collections.abc import Iterable, Sequence
 import torch
 from torch import nn
 
-__all__ = ["SeedLinear", "SeedMLP", "clip_grad_norm_per_seed", "seed_generators"]
+__all__ = ["SeedLinear", "SeedMLP", "clip_grad_norm_per_seed", "seed_generators", "seed_normal"]
 
 
 def seed_generators(seeds: Sequence[int], stream: int = 0) -> list[torch.Generator]:
@@ -30,6 +30,11 @@ def seed_generators(seeds: Sequence[int], stream: int = 0) -> list[torch.Generat
         g.manual_seed(int(seed) * 1_000_003 + 7919 * stream)
         out.append(g)
     return out
+
+
+def seed_normal(generators: Sequence[torch.Generator], shape: tuple[int, ...]) -> torch.Tensor:
+    """Standard normal draws ``(S, *shape)``, seed ``s``'s from its own generator."""
+    return torch.stack([torch.randn(shape, generator=g) for g in generators])
 
 
 class SeedLinear(nn.Module):

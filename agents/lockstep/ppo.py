@@ -25,7 +25,12 @@ import numpy as np
 import torch
 from torch import nn
 
-from vivgym.agents.lockstep.nets import SeedMLP, clip_grad_norm_per_seed, seed_generators
+from vivgym.agents.lockstep.nets import (
+    SeedMLP,
+    clip_grad_norm_per_seed,
+    seed_generators,
+    seed_normal,
+)
 from vivgym.agents.lockstep.normalize import RunningNorm
 from vivgym.agents.lockstep.rollout import SeedEnvs
 
@@ -173,17 +178,17 @@ def train_ppo(env_id: str, seeds: Sequence[int], settings: PPOSettings, *,
     done_b = np.empty((T, S, N), dtype=np.float32)
     valid_b = np.empty((T, S, N), dtype=np.float32)
     amp = np.zeros(S)
+    norm.update(raw)  # the first observations; every later one is folded in once, as returned
     start = time.perf_counter()
     for update in range(updates):
         amp[:] = 0.0
         counted = np.zeros(S)
-        norm.update(raw)
         obs = norm(raw)
         torch.set_num_threads(1)  # the rollout: the environment's kernels use the cores
         with torch.no_grad():
             for t in range(T):
                 dist = model.distribution(torch.from_numpy(obs))
-                noise = torch.stack([torch.randn((N, m), generator=g) for g in sampling])
+                noise = seed_normal(sampling, (N, m))
                 action = dist.loc + dist.scale * noise
                 obs_b[t], act_b[t] = obs, action.numpy()
                 logp_b[t] = dist.log_prob(action).sum(-1).numpy()

@@ -26,7 +26,7 @@ import numpy as np
 import torch
 from torch import nn
 
-from vivgym.agents.lockstep.nets import SeedMLP, seed_generators
+from vivgym.agents.lockstep.nets import SeedMLP, seed_generators, seed_normal
 from vivgym.agents.lockstep.normalize import RunningNorm
 from vivgym.agents.lockstep.rollout import SeedEnvs
 
@@ -93,10 +93,6 @@ class SoftActorCritic(nn.Module):
         x = torch.cat([obs, action], dim=-1)
         S = x.shape[0]
         return net(torch.cat([x, x])).squeeze(-1).view(2, S, -1)
-
-
-def _noise(generators: list[torch.Generator], shape: tuple[int, ...]) -> torch.Tensor:
-    return torch.stack([torch.randn(shape, generator=g) for g in generators])
 
 
 def sac_update(model: SoftActorCritic, optimisers: dict[str, torch.optim.Optimizer],
@@ -198,7 +194,7 @@ def train_sac(env_id: str, seeds: Sequence[int], settings: SACSettings, *,
             torch.set_num_threads(1)
             with torch.no_grad():
                 action = model.sample(torch.from_numpy(norm(raw)),
-                                      _noise(acting, (N, m)))[0].numpy()
+                                      seed_normal(acting, (N, m)))[0].numpy()
         step = envs.step(action)
         for s in range(S):
             keep = step.valid[s]
@@ -212,8 +208,8 @@ def train_sac(env_id: str, seeds: Sequence[int], settings: SACSettings, *,
             torch.set_num_threads(threads)
             for _ in range(settings.gradient_steps):
                 batch = replay.sample(sampling, settings.batch_size, norm)
-                noise = (_noise(updating, (settings.batch_size, m)),
-                         _noise(updating, (settings.batch_size, m)))
+                noise = (seed_normal(updating, (settings.batch_size, m)),
+                         seed_normal(updating, (settings.batch_size, m)))
                 sac_update(model, optimisers, batch, noise, settings, -float(m))
         if (it + 1) % every == 0 or it + 1 == iterations:
             curve["steps"].append((it + 1) * N)

@@ -7,7 +7,6 @@ The multi-mode slow flow and ROM join this sweep when they are built.
 
 from __future__ import annotations
 
-import dataclasses
 from pathlib import Path
 from typing import Any
 
@@ -17,7 +16,7 @@ from vivgym.lines.config import Line
 from vivgym.lines.energy_balance import energy_balance
 from vivgym.lines.modes import lock_in
 
-__all__ = ["plot_sweeps", "wind_sweep", "with_wind"]
+__all__ = ["plot_sweeps", "wind_sweep"]
 
 
 def wind_sweep(line: Line, wind_min: float, wind_max: float, points: int = 25
@@ -65,7 +64,3 @@ def plot_sweeps(path: Path, sweeps: dict[str, dict[str, Any]], diameter: float) 
     plt.close(fig)
     return path
 
-
-def with_wind(line: Line, speed: float) -> Line:
-    """``line`` at another wind speed."""
-    return dataclasses.replace(line, wind_speed=speed)
