@@ -276,3 +276,72 @@ def test_cli_sweep_json_and_plot(tmp_path, capsys: pytest.CaptureFixture[str]) -
     assert all(0 < y < 1 for y in rows["y_max_over_d"])
     assert plot.stat().st_size > 10_000
     assert main(["line", "sweep", "drake_300m", "--wind-min", "5", "--wind-max", "2"]) == 2
+
+
+# --- The dynamic model of a line -------------------------------------------------------------
+
+def _drake_dict(**extra: object) -> dict:
+    return {"conductor": {"catalog": "drake"}, "span": 300.0,
+            "tension": {"fraction_rts": 0.2}, **extra}
+
+
+@pytest.mark.parametrize(("extra", "needle"), [
+    ({"wake": {"coupling": "displacement"}}, "wake.coupling"),
+    ({"wake": {"lift_coefficient": 5.0}}, "wake.lift_coefficient"),
+    ({"wake": {"strength": 1.0}}, "strength"),
+    ({"self_damping": {"ratio": 0.9}}, "self_damping.ratio"),
+])
+def test_wake_and_damping_keys_are_validated(extra: dict, needle: str) -> None:
+    with pytest.raises(ConfigError, match=needle):
+        line_from_dict(_drake_dict(**extra))
+
+
+def test_line_model_is_the_paper_model_in_the_lock_in_mode_time_unit() -> None:
+    from vivgym.lines.model import line_model
+
+    line = line_from_dict(_drake_dict(self_damping={"ratio": 3e-4}))
+    model = line_model(line, 3.0, 3)
+    p = model.params
+    assert model.basis.modes.tolist() == [96, 97, 98]
+    # frequencies of the band near 1 in the model's unit: K/M on the diagonal is ω²
+    omega2 = np.diag(p.stiffness) / np.diag(p.mass)
+    assert np.allclose(np.sqrt(omega2)[1], 1.0, rtol=1e-12)
+    f_hz = np.sqrt(omega2) / (2 * math.pi * model.time_unit)
+    assert np.allclose(f_hz, taut_beam_frequency(line, np.array([96, 97, 98])), rtol=1e-9)
+    # λ = EA D²/EI in the model's unit (times 1/ω̄_n²), fluid damping ratio C_D ρ D²/(8π St m)
+    reference = model.basis.omegas[1]
+    assert p.lam * reference**2 == pytest.approx(line.ea * line.diameter**2 / line.ei,
+                                                 rel=1e-12)
+    fluid = p.damping[1, 1] / (2.0 * p.mass[1, 1]) - 3e-4
+    expected = line.drag_coefficient * line.air_density * line.diameter**2 / (
+        8 * math.pi * line.strouhal * line.mass)
+    assert fluid == pytest.approx(expected * p.omega_s, rel=1e-9)
+    assert pytest.approx(0.5 * 0.3 * 12.0) == p.A
+    assert p.F == 0.0
+
+
+def test_equivalent_damping_ratio_dissipates_the_power_law() -> None:
+    from vivgym.lines.energy_balance import self_damping_power
+    from vivgym.lines.model import equivalent_damping_ratio
+
+    line = line_from_dict(_drake_dict())
+    y, f = 6.7e-3, 21.3
+    zeta = equivalent_damping_ratio(line, y, f)
+    omega = 2 * math.pi * f
+    # span- and time-averaged power of c = 2ζmω on y sin(kx) sin(ωt): c ω² y²/4
+    power = 2 * zeta * line.mass * omega * omega**2 * y**2 / 4
+    assert power == pytest.approx(self_damping_power(line, y, f), rel=1e-12)
+    assert 1e-4 < zeta < 1e-3
+
+
+def test_cli_simulate_json_locks_in_near_the_lockin_mode(capsys: pytest.CaptureFixture[str]
+                                                          ) -> None:
+    main(["line", "simulate", "drake_300m", "--wind", "6", "--modes", "3", "--json"])
+    out = json.loads(capsys.readouterr().out)
+    assert set(out) >= {"y_max_m", "y_max_over_d", "frequency_hz", "dominant_mode", "yb_m",
+                        "stress_pa", "steady"}
+    main(["line", "lockin", "drake_300m", "--wind", "6", "--json"])
+    lock = json.loads(capsys.readouterr().out)
+    assert abs(out["dominant_mode"] - lock["mode"]) <= 1
+    assert out["steady"] and 0.03 < out["y_max_over_d"] < 1.0
+    assert out["frequency_hz"] == pytest.approx(lock["shedding_hz"], rel=0.02)

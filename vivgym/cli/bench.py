@@ -1,5 +1,5 @@
-"""``vivgym bench rom|slowflow|env|train``: integrator and environment throughput, measured in one
-run."""
+"""``vivgym bench rom|slowflow|env|train|multimode``: integrator, environment and training
+throughput, measured in one run."""
 
 from __future__ import annotations
 
@@ -19,6 +19,8 @@ def _run(args: argparse.Namespace) -> int:
         return _run_env(args)
     if args.target == "train":
         return _run_train(args)
+    if args.target == "multimode":
+        return _run_multimode(args)
     result = bench_rom(repeats=args.repeats)
     if args.json:
         print_json(result, indent=2)
@@ -99,10 +101,28 @@ def _run_train(args: argparse.Namespace) -> int:
     return 0
 
 
+def _run_multimode(args: argparse.Namespace) -> int:
+    from vivgym.lines.bench import bench_multimode
+
+    r = bench_multimode(repeats=args.repeats)
+    if args.json:
+        print_json(r, indent=2)
+        return 0
+    print(f"Multi-mode model against the single-mode ROM (batch of {r['batch_size']}, float64, "
+          f"simulated shedding periods per wall-clock second, best of {args.repeats}):")
+    print(f"  single-mode ROM (paper Fig. 8)        {r['single_mode_periods_per_s']:>14,.0f}")
+    print(f"  {r['modes']}-mode ROM (Drake, 300 m, 3 m/s)      "
+          f"{r['multimode_periods_per_s']:>14,.0f}   ratio {r['ratio']:.3f} "
+          f"(target >= {r['target_ratio']:.3f})")
+    print(f"  {r['modes']}-mode slow flow, one steady state at 6 m/s: "
+          f"{1e3 * r['slowflow_steady_s']:.1f} ms (target <= 10 ms)")
+    return 0
+
+
 def add_parser(sub: argparse._SubParsersAction) -> None:
     """Register the ``bench`` subcommand."""
     parser = sub.add_parser("bench", help="benchmarks", description=__doc__)
-    parser.add_argument("target", choices=["rom", "slowflow", "env", "train"],
+    parser.add_argument("target", choices=["rom", "slowflow", "env", "train", "multimode"],
                         help="what to benchmark")
     parser.add_argument("--repeats", type=int_in(1, 100), default=3,
                         help="timed repeats, 1 to 100 (best kept)")

@@ -1,4 +1,5 @@
-"""``vivgym line modes|lockin|ebm|sweep CONFIG``: a real span in SI units (:mod:`vivgym.lines`)."""
+"""``vivgym line modes|lockin|ebm|simulate|sweep CONFIG``: a real span in SI units
+(:mod:`vivgym.lines`)."""
 
 from __future__ import annotations
 
@@ -72,6 +73,27 @@ def _ebm(args: argparse.Namespace) -> int:
     return 0
 
 
+def _simulate(args: argparse.Namespace) -> int:
+    from vivgym.lines.simulate import simulate_line
+
+    line = _line(args)
+    result = simulate_line(line, modes=args.modes, backend=args.backend)
+    if args.json:
+        print_json(result, indent=2)
+        return 0
+    stress = result["stress_pa"]
+    print(f"{args.config}: {args.backend} on modes {result['modes'][0]}–{result['modes'][-1]} "
+          f"at {line.wind_speed:g} m/s: y_max = {1e3 * result['y_max_m']:.3f} mm "
+          f"({result['y_max_over_d']:.3f} D) at {result['frequency_hz']:.3f} Hz, dominant "
+          f"mode {result['dominant_mode']}, Y_b = {1e3 * result['yb_m']:.4f} mm, "
+          + (f"σ_a = {stress / 1e6:.2f} MPa" if stress is not None else "σ_a: needs "
+             "conductor.wire_diameter")
+          + f", damping ratio {result['damping_ratio']:.3g}"
+          + ("" if result["steady"] else " (NOT steady: the response still changes; see "
+             "docs/lines.md §8)"))
+    return 0
+
+
 def _sweep(args: argparse.Namespace) -> int:
     from pathlib import Path
 
@@ -128,6 +150,17 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help=f"wind speed in m/s, {low:g} to {high:g} (default: the file's)")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(run=_ebm)
+    p = actions.add_parser("simulate", help="steady vibration by the multi-mode slow flow or ROM")
+    p.add_argument("config", help="line file")
+    p.add_argument("--wind", type=float_in(low, high), default=None,
+                   help="wind speed [m/s] (default: the line file's)")
+    p.add_argument("--modes", type=int_in(1, 15), default=7,
+                   help="modes around lock-in (default 7)")
+    p.add_argument("--backend", choices=("slowflow", "rom"), default="slowflow",
+                   help="the multi-mode slow flow (default) or the ROM")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(run=_simulate)
+
     p = actions.add_parser("sweep", help="lock-in mode, amplitude and stress against wind")
     p.add_argument("config", help="line file")
     p.add_argument("--wind-min", type=float_in(low, high), default=1.0,

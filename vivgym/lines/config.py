@@ -9,10 +9,17 @@ A line file (YAML, validated here; every key below, nothing else)::
     tension: {fraction_rts: 0.20}      # or {newtons: 28000}
     wind: {speed: 3.0, strouhal: 0.2, air_density: 1.204}   # m/s, -, kg/m³
     self_damping: {k: 1.864, l: 2.44, m: 5.63, n: 2.76}    # P_d = k y^l f^m / T^n (optional)
+    wake: {lift_coefficient: 0.3, van_der_pol: 0.3, coupling: acceleration,
+           acceleration_coupling: 12.0, velocity_coupling: 1.0, drag_coefficient: 2.0}
 
 The conductor block may also give ``wire_diameter`` and ``wire_modulus`` (outer wires, for the
 bending stress; a catalog conductor has them). ``self_damping``: Noiseux's (1991) exponents by
-default and ``k = D[mm]/sqrt(m[kg/m]·RTS[kN])`` (:mod:`vivgym.lines.energy_balance`).
+default and ``k = D[mm]/sqrt(m[kg/m]·RTS[kN])`` (:mod:`vivgym.lines.energy_balance`); an
+optional ``ratio`` fixes the dynamic models' modal damping ratio instead (by default they use
+the power law's equivalent viscous ratio at their own amplitude, :mod:`vivgym.lines.model`).
+``wake``: the wake oscillator of the dynamic models (:mod:`vivgym.lines.model`; every key
+optional, defaults above): ``C_L0``, Facchinetti's ``ε``, the coupling form and its constant,
+and the drag coefficient of the fluid damping.
 
 A catalog conductor's ``ei`` defaults to its ``EI_min`` (wires free to slip: the stiffness of
 a vibrating conductor, :mod:`vivgym.lines.catalog`) and its ``ea`` to the wires' ``Σ E A``.
@@ -32,7 +39,8 @@ from vivgym.lines.dampers import parse_dampers
 from vivgym.validation import check_keys, check_mapping, check_number
 from vivgym.yamlio import load_yaml
 
-__all__ = ["LIMITS", "MAX_TENSION_PARAMETER", "Line", "line_from_dict", "load_line"]
+__all__ = ["LIMITS", "MAX_TENSION_PARAMETER", "WAKE_DEFAULTS", "Line", "line_from_dict",
+           "load_line"]
 
 LIMITS: dict[str, tuple[float, float]] = {
     "conductor.diameter": (1e-3, 0.2), "conductor.mass": (0.01, 50.0),
@@ -41,7 +49,10 @@ LIMITS: dict[str, tuple[float, float]] = {
     "self_damping.k": (0.0, 1e6), "self_damping.l": (0.5, 5.0),
     "self_damping.m": (0.5, 10.0), "self_damping.n": (0.0, 10.0),
     "span": (1.0, 5000.0), "tension.newtons": (1.0, 1e8),
-    "wind.speed": (0.05, 50.0), "wind.strouhal": (0.05, 0.5), "wind.air_density": (0.5, 2.0)}
+    "wind.speed": (0.05, 50.0), "wind.strouhal": (0.05, 0.5), "wind.air_density": (0.5, 2.0),
+    "self_damping.ratio": (0.0, 0.5), "wake.lift_coefficient": (0.01, 2.0),
+    "wake.van_der_pol": (0.01, 2.0), "wake.acceleration_coupling": (0.0, 100.0),
+    "wake.velocity_coupling": (0.0, 100.0), "wake.drag_coefficient": (0.0, 5.0)}
 """Bounds (inclusive) of every number of a line file, SI units; ``tension.fraction_rts`` is
 in ``(0, 1)``."""
 
@@ -86,6 +97,16 @@ class Line:
         T in kN] (:mod:`vivgym.lines.energy_balance`).
     dampers : tuple of Damper
         Stockbridge dampers (:mod:`vivgym.lines.dampers`).
+    damping_ratio : float or None
+        Fixed modal damping ratio of the dynamic models (``None``: from the power law).
+    lift_coefficient, van_der_pol : float
+        ``C_L0`` and Facchinetti's ``ε = G C_L0²`` of the wake oscillator.
+    coupling : str
+        ``"acceleration"`` or ``"velocity"``: how the cable drives the wake.
+    acceleration_coupling, velocity_coupling : float
+        Facchinetti's ``A`` (acceleration form) and the paper-form ``F̄`` (velocity form).
+    drag_coefficient : float
+        ``C_D`` of the fluid damping ``C_D ρ U D/2`` per unit velocity and length.
     """
 
     diameter: float
@@ -103,6 +124,13 @@ class Line:
     wire_modulus: float = 68.9e9
     self_damping: tuple[float, float, float, float] = (0.0, 2.44, 5.63, 2.76)
     dampers: tuple = ()
+    damping_ratio: float | None = None
+    lift_coefficient: float = 0.3
+    van_der_pol: float = 0.3
+    coupling: str = "acceleration"
+    acceleration_coupling: float = 12.0
+    velocity_coupling: float = 1.0
+    drag_coefficient: float = 2.0
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)
@@ -137,9 +165,33 @@ def _conductor(block: object) -> dict[str, Any]:
     return out
 
 
+WAKE_DEFAULTS: dict[str, Any] = {
+    "lift_coefficient": 0.3, "van_der_pol": 0.3, "coupling": "acceleration",
+    "acceleration_coupling": 12.0, "velocity_coupling": 1.0, "drag_coefficient": 2.0}
+"""Defaults of the line file's ``wake`` block (sources: :mod:`vivgym.lines.model`)."""
+
+
+def _wake(block: object) -> dict[str, Any]:
+    data = check_mapping(block, "wake")
+    check_keys(data, "wake", optional=tuple(WAKE_DEFAULTS))
+    out = {}
+    for name, value in WAKE_DEFAULTS.items():
+        if name == "coupling":
+            form = data.get(name, value)
+            if form not in ("acceleration", "velocity"):
+                raise ConfigError(f"wake.coupling: must be 'acceleration' or 'velocity', "
+                                  f"got {form!r}")
+            out[name] = form
+        else:
+            out[name] = check_number(data.get(name, value), f"wake.{name}",
+                                     *LIMITS[f"wake.{name}"])
+    return out
+
+
 def _self_damping(block: object, conductor: dict[str, Any]) -> tuple[float, ...]:
     """``(k, l, m, n)``; ``k`` defaults to ``D[mm]/sqrt(m[kg/m] RTS[kN])``."""
-    data = check_mapping(block, "self_damping")
+    data = dict(check_mapping(block, "self_damping"))
+    data.pop("ratio", None)
     check_keys(data, "self_damping", optional=("k", "l", "m", "n"))
     k = conductor["diameter"] * 1e3 / (conductor["mass"] * conductor["rts"] * 1e-3) ** 0.5
     defaults = {"k": k, "l": 2.44, "m": 5.63, "n": 2.76}
@@ -166,7 +218,7 @@ def line_from_dict(data: object, source: str = "line") -> Line:
     try:
         data = check_mapping(data, "")
         check_keys(data, "", required=("conductor", "span", "tension"),
-                   optional=("wind", "self_damping", "dampers"))
+                   optional=("wind", "self_damping", "dampers", "wake"))
         conductor = _conductor(data["conductor"])
         span = check_number(data["span"], "span", *LIMITS["span"])
         tension = _tension(data["tension"], conductor["rts"])
@@ -176,10 +228,16 @@ def line_from_dict(data: object, source: str = "line") -> Line:
         values = {k: check_number(wind.get(k, v), f"wind.{k}", *LIMITS[f"wind.{k}"])
                   for k, v in defaults.items()}
         damping = _self_damping(data.get("self_damping", {}), conductor)
+        ratio = check_mapping(data.get("self_damping", {}), "self_damping").get("ratio")
+        if ratio is not None:
+            ratio = check_number(ratio, "self_damping.ratio", *LIMITS["self_damping.ratio"],
+                                 low_open=True)
+        wake = _wake(data.get("wake", {}))
         dampers = parse_dampers(data.get("dampers", []), span)
         line = Line(span=span, tension=tension, wind_speed=values["speed"],
                     strouhal=values["strouhal"], air_density=values["air_density"],
-                    self_damping=damping, dampers=dampers, **conductor)
+                    self_damping=damping, dampers=dampers, damping_ratio=ratio, **wake,
+                    **conductor)
         from vivgym.lines.modes import tension_parameter
 
         s = tension_parameter(line)

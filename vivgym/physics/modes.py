@@ -265,6 +265,14 @@ class ModeShape:
             breaks.extend([left, *(left + grades[:-1]), *inner, *(right - grades[::-1][1:])])
         breaks.append(float(self.edges[-1]))
         edges = np.unique(np.array(breaks))
+        # no panel wider than a quarter wavelength, the graded ones in the layers included
+        # (they reach 40/b, many wavelengths of a high mode when s is small)
+        width = np.pi / (2.0 * max(self.a, 1.0))
+        pieces = np.maximum(1, np.ceil(np.diff(edges) / width).astype(int))
+        if np.any(pieces > 1):
+            edges = np.concatenate([np.linspace(lo, hi, k + 1)[:-1] for lo, hi, k in
+                                    zip(edges[:-1], edges[1:], pieces, strict=True)]
+                                   + [edges[-1:]])
         mid = 0.5 * (edges[1:] + edges[:-1])
         half = 0.5 * np.diff(edges)
         x = (mid[:, None] + half[:, None] * nodes[None, :]).ravel()

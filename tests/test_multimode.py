@@ -1,0 +1,152 @@
+"""The multi-mode ROM and slow flow: K = 1 against the single-mode model, the linear spectrum
+against the exact coupled frequencies, energy conservation, closed-form sine integrals."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+from vivgym.config import load_parameter_set, with_override
+from vivgym.lines.config import load_line
+from vivgym.lines.dampers import model_absorbers
+from vivgym.lines.modes import tension_parameter
+from vivgym.params import Absorber
+from vivgym.physics import rom
+from vivgym.physics import slowflow as sf
+from vivgym.physics.basis import modal_basis
+from vivgym.physics.multimode import equations as mm
+from vivgym.physics.multimode.basis import multimode_basis, sine_integrals
+from vivgym.physics.multimode.lawson import MultiModeLawson
+from vivgym.physics.multimode.slowflow import slow_flow_model, slow_rhs
+
+PAPER_SETS = ("fig2", "fig7", "fig8", "fig10", "fig14")
+
+
+def _paper(name: str):
+    system = load_parameter_set(f"configs/paper/{name}.yaml").system
+    if system.absorbers:
+        system = with_override(system, "absorbers.gamma", "pi**4/2.5")
+    basis = modal_basis(system)
+    omega_s = system.shedding_frequency(basis.omega, 50.0)
+    single = multimode_basis(system.cable.s, system.physical().absorbers, [system.mode])
+    return system, basis, omega_s, mm.system_parameters(system, single, omega_s)
+
+
+@pytest.mark.parametrize("name", PAPER_SETS)
+def test_one_mode_is_the_single_mode_rom(name):
+    system, basis, omega_s, params = _paper(name)
+    p1 = rom.rom_parameters(system, basis, omega_s).vector
+    n = system.n_absorbers
+    x = np.random.default_rng(0).normal(size=(4 + 2 * n, 6)) * 0.1
+    ref = rom.rhs(x, np.repeat(p1[:, None], 6, axis=1))
+    got = mm.rhs(x, np.repeat(params.vector[:, None], 6, axis=1), 1, n)
+    assert np.max(np.abs(got - ref)) <= 1e-12 * np.max(np.abs(ref))
+    x0 = rom.LawsonBatch(p1).params[:1] * 0.0
+    x0 = np.zeros((1, 4 + 2 * n))
+    x0[0, 2] = 0.01
+    _, a = rom.LawsonBatch(p1).advance(x0, 3000, stride=50)
+    _, b = MultiModeLawson(params.vector, 1, n).advance(x0, 3000, stride=50)
+    assert np.max(np.abs(a - b)) <= 1e-12 * np.max(np.abs(a))
+
+
+@pytest.mark.parametrize("name", PAPER_SETS)
+def test_one_mode_is_the_single_mode_slow_flow(name):
+    system, basis, omega_s, params = _paper(name)
+    co = sf.slow_flow_coefficients(rom.rom_parameters(system, basis, omega_s), basis.omega)
+    args = slow_flow_model(params, np.array([basis.omega])).arrays()
+    rng = np.random.default_rng(1)
+    for _ in range(5):
+        z = rng.normal(size=4) * 0.05
+        if not co.wake:
+            z[2:] = [0.5 * co.q0, 0.0]
+        ref = sf.rotating_rhs(z, co)
+        da, db = np.empty(1, complex), np.empty(1, complex)
+        slow_rhs(np.array([z[0] + 1j * z[1]]), np.array([z[2] + 1j * z[3]]), *args, da, db)
+        got = np.array([da[0].real, da[0].imag, db[0].real, db[0].imag])
+        if not co.wake:
+            got[2:] = 0.0
+        assert np.max(np.abs(got - ref)) <= 1e-12 * np.max(np.abs(ref))
+
+
+@pytest.mark.parametrize("s", [2.0, 2000.0, 2.0e4])
+@pytest.mark.parametrize("modes", [[1, 2, 3], [97, 98, 99, 100, 101, 102, 103], [294, 300]])
+def test_integrals_of_the_bare_cable_are_the_sine_closed_forms(s, modes):
+    basis = multimode_basis(s, (), modes)
+    exact = sine_integrals(modes)
+    for name, ref in exact.items():
+        got = getattr(basis, name)
+        assert np.max(np.abs(got - ref)) <= 1e-12 * np.max(np.abs(ref)), name
+    n = np.array(modes, dtype=float)
+    assert np.allclose(basis.omegas, n * np.pi * np.sqrt(n**2 * np.pi**2 + 2 * s * s),
+                       rtol=1e-12, atol=0.0)
+
+
+def test_sine_quartic_closed_form_against_quadrature():
+    xi, w = np.polynomial.legendre.leggauss(400)
+    xi, w = 0.5 * (xi + 1.0), 0.5 * w
+    modes = [1, 2, 3, 5]
+    y = np.sqrt(2.0) * np.sin(np.pi * np.outer(modes, xi))
+    ref = np.einsum("an,bn,cn,dn,n->abcd", y, y, y, y, w)
+    assert np.max(np.abs(sine_integrals(modes)["quartic"] - ref)) < 1e-13
+
+
+def _drake_damper():
+    line = load_line("configs/lines/drake_300m_damper.yaml")
+    return tension_parameter(line), model_absorbers(line.dampers, line.span, line.mass,
+                                                    line.ei)
+
+
+def _structure(basis, absorbers, *, lam=0.0, gamma=None):
+    n = len(absorbers)
+    return mm.multimode_parameters(
+        basis, s=basis.shapes[0].s, lam=lam, mu=0.0, f_L=0.0, alpha=0.0,
+        omega_s=float(np.mean(basis.omegas)), G=0.0, C_L0=0.0, F=0.0, wake=False,
+        alpha1=[a.alpha1 for a in absorbers], alpha2=[a.alpha2 for a in absorbers],
+        k=[a.k for a in absorbers], gamma=[0.0] * n if gamma is None else gamma,
+        c=[0.0] * n)
+
+
+@pytest.mark.parametrize("modes", [[1, 2, 3], [95, 96, 97, 98, 99, 100, 101]])
+def test_linear_spectrum_holds_every_exact_coupled_frequency(modes):
+    s, absorbers = _drake_damper()
+    basis = multimode_basis(s, absorbers, modes)
+    K, n = len(modes), len(absorbers)
+    matrix = mm.linear_matrix(_structure(basis, absorbers).vector, K, n)
+    rows = [2 * i for i in range(K)] + [2 * i + 1 for i in range(K)] + list(
+        range(4 * K, 4 * K + 2 * n))
+    spectrum = np.abs(np.linalg.eigvals(matrix[np.ix_(rows, rows)]).imag)
+    for omega in basis.omegas:
+        assert np.min(np.abs(spectrum - omega)) <= 1e-9 * omega
+
+
+def test_energy_is_conserved_without_dissipation_and_lift():
+    absorbers = (Absorber(xi=0.13, alpha1=0.05, alpha2=0.1, k=400.0),
+                 Absorber(xi=0.71, alpha1=0.0, alpha2=0.05, k=2000.0))
+    basis = multimode_basis(3.0, absorbers, [1, 2, 3])
+    params = _structure(basis, absorbers, lam=50.0, gamma=[300.0, 800.0])
+    x0 = np.zeros((1, 4 * 3 + 4))
+    x0[0, [0, 2, 4]] = [0.2, -0.1, 0.05]
+    x0[0, 13] = 0.3
+    vector = params.vector
+    solution = solve_ivp(lambda t, x: mm.rhs(x, vector, 3, 2), (0.0, 2.0), x0[0],
+                         method="DOP853", rtol=1e-12, atol=1e-14, t_eval=np.linspace(0, 2, 50))
+    records = solution.y.T[None]
+    e = mm.energy(records[0], params)
+    e0 = mm.energy(x0[0], params)
+    assert np.max(np.abs(e - e0)) <= 1e-9 * e0
+    assert np.max(np.abs(records[0, :, 0])) > 0.05  # it moves
+
+
+def test_time_unit_is_a_change_of_variables():
+    """With ``τ' = τ/u`` velocities scale by ``u`` and ``ẋ`` rows: position rates by ``u``
+    (they are velocities), accelerations by ``u²``."""
+    _, _, _, params = _paper("fig8")
+    u = 0.25
+    scaled = params.in_time_unit(u)
+    n = params.n_absorbers
+    x = np.random.default_rng(2).normal(size=4 + 2 * n) * 0.1
+    speeds = np.tile([1.0, u], 2 + n)
+    f = mm.rhs(x, params.vector, 1, n)
+    g = mm.rhs(x * speeds, scaled.vector, 1, n)
+    assert np.allclose(g, f * speeds * u, rtol=1e-12, atol=0.0)

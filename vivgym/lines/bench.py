@@ -1,0 +1,60 @@
+"""``vivgym bench multimode``: the multi-mode model's speed against today's single-mode ROM,
+measured in one run (ratios are what counts on a noisy machine)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from vivgym.bench import _best_of as _best
+from vivgym.physics.multimode.lawson import MultiModeLawson
+from vivgym.physics.rom import DEFAULT_STEPS_PER_PERIOD, LawsonBatch
+from vivgym.resources import CONFIG_ROOT
+
+__all__ = ["bench_multimode"]
+
+
+def bench_multimode(*, batch_size: int = 256, periods: float = 200.0, modes: int = 7,
+                    repeats: int = 3) -> dict[str, Any]:
+    """Shedding periods per second of (a) today's single-mode Lawson ROM (paper Fig. 8, one
+    absorber pair, batch float64) and (b) the ``modes``-mode ROM of Drake at 300 m and 3 m/s
+    (no damper; batch float64), and (c) the wall time of one settling of the ``modes``-mode
+    slow flow at 6 m/s from the seed of :mod:`vivgym.lines.simulate` (power-law damping
+    ratio fixed at its converged value)."""
+    from vivgym.bench import BENCH_CONFIG
+    from vivgym.config import load_parameter_set
+    from vivgym.lines.config import load_line
+    from vivgym.lines.model import line_model
+    from vivgym.lines.simulate import slowflow_response
+    from vivgym.physics.basis import modal_basis
+    from vivgym.physics.rom import rom_parameters
+    from vivgym.simulation import initial_state
+
+    system = load_parameter_set(BENCH_CONFIG).system
+    basis = modal_basis(system)
+    single = np.stack([rom_parameters(system, basis, basis.omega * (1 + 0.01 * s)).vector
+                       for s in np.linspace(-1, 1, batch_size)])
+    one = LawsonBatch(single, DEFAULT_STEPS_PER_PERIOD)
+    x1 = np.repeat(initial_state(system, basis)[None], batch_size, axis=0)
+    line = load_line(CONFIG_ROOT / "lines" / "drake_300m.yaml")
+    model = line_model(line, 3.0, modes, damping_ratio=2.5e-4)
+    p = model.params
+    many = MultiModeLawson(np.repeat(p.vector[None], batch_size, axis=0), modes,
+                           p.n_absorbers, DEFAULT_STEPS_PER_PERIOD)
+    xm = np.zeros((batch_size, many.dimension))
+    xm[:, 2 * modes:4 * modes:2] = 1e-3
+    steps = int(periods * DEFAULT_STEPS_PER_PERIOD)
+    one.advance(x1, 10)
+    many.advance(xm, 10)
+    t_one = _best(lambda: one.advance(x1, steps), repeats)
+    t_many = _best(lambda: many.advance(xm, steps), repeats)
+    steady_model = line_model(line, 6.0, modes, damping_ratio=8.9e-4)
+    slowflow_response(steady_model)
+    t_steady = _best(lambda: slowflow_response(steady_model), repeats)
+    rate_one = batch_size * periods / t_one
+    rate_many = batch_size * periods / t_many
+    return {"batch_size": batch_size, "modes": modes,
+            "single_mode_periods_per_s": rate_one, "multimode_periods_per_s": rate_many,
+            "ratio": rate_many / rate_one, "target_ratio": 1.0 / modes,
+            "slowflow_steady_s": t_steady}

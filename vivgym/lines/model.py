@@ -1,0 +1,153 @@
+"""A real line as the multi-mode model: the dimensionless parameters, the wake, the damping.
+
+The conductor obeys, per unit length (``W`` in m, ``x`` along the span, ``t`` in s)::
+
+    m Ẅ + c Ẇ + EI W'''' − H W'' − (EA/2L)(∫₀ᴸ W'² dx) W'' = ½ρU²D C_L − ρUD (C_D/2) Ẇ
+                                                             − Σ dampers' forces δ(x − x_p)
+
+with the lift coefficient ``C_L = Q(x, t)`` of a Van der Pol wake (Facchinetti, de Langre &
+Biolley 2004, in the paper's form with ``G C_L0² = ε``)::
+
+    Q̈ − Ω_s G (C_L0² − 4Q²) Q̇ + Ω_s² Q = A_c Ẅ/D        (acceleration coupling, default)
+                                       or Ω_s F̄ Ẇ/D      (the paper's velocity coupling)
+
+``Ω_s = 2π St U/D``. With ``w = W/D``, ``ξ = x/L`` and ``τ = t/T₀``, ``T₀ = L² sqrt(m/EI)``,
+dividing by ``m D/T₀²`` gives the paper's dimensionless model (docs/lines.md §7) with
+
+    s = L sqrt(H/(2EI)),   λ = EA D²/EI,   f_L = ρU²L⁴/(2EI),   ᾱ = π St C_D,
+    μ̄ = ζ ω̄_n,   G = ε/C_L0²,   A_c = C_L0 A/2,   ω̄_s = Ω_s T₀,
+
+and the dampers' branches as its absorbers (:func:`vivgym.lines.dampers.model_absorbers`).
+``λ = EA D²/EI`` replaces the paper's ``λ = 1 − 2s²r²/L²`` (which assumes a homogeneous
+rod, ``EA r² = EI``). Time is then rescaled to the lock-in mode, ``τ' = ω̄_n τ``, so that every
+frequency of the band is near 1 (:meth:`MultiModeParameters.in_time_unit`).
+
+Self-damping enters as a modal viscous ratio ``ζ``: the line's ``self_damping.ratio`` when
+given, else the power law's equivalent ratio at the amplitude reached,
+``ζ = 2 P_d(y, f)/(m ω³ y²)`` (``P_d`` the Noiseux power per metre of
+:mod:`vivgym.lines.energy_balance`, ``¼ c ω² y²`` the span-averaged viscous power), found by a
+fixed point on the slow flow's amplitude.
+
+Wake defaults and sources: ``C_L0 = 0.3``, ``ε = 0.3`` and ``A = 12`` are Facchinetti et al.
+(2004, J. Fluids Struct. 19:123–140), who fitted them to Griffin's peak-amplitude data and
+to lock-in ranges; ``C_D = 2.0`` and the fluid damping ``γ Ω_s ρ D²``, ``γ = C_D/(4π St)``,
+are theirs too (it equals ``ρ U D C_D/2`` above).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from vivgym.lines.config import Line
+from vivgym.lines.dampers import model_absorbers
+from vivgym.lines.modes import shedding_frequency, tension_parameter, time_scale
+from vivgym.params import Absorber
+from vivgym.physics.modes import natural_frequencies
+from vivgym.physics.multimode.basis import MultiModeBasis, multimode_basis
+from vivgym.physics.multimode.equations import MultiModeParameters, multimode_parameters
+
+__all__ = ["LineModel", "band_modes", "equivalent_damping_ratio", "line_model"]
+
+
+@dataclass(frozen=True)
+class LineModel:
+    """The multi-mode model of a line at one wind speed.
+
+    Attributes
+    ----------
+    line : Line
+        The span.
+    wind_speed : float
+        ``U`` [m/s].
+    basis : MultiModeBasis
+        The ``K`` coupled modes around lock-in.
+    params : MultiModeParameters
+        The ROM, time in units of ``1/ω̄_ref`` (``ω̄_ref``: the reference mode's frequency).
+    time_unit : float
+        Seconds per unit of the model's time, ``T₀/ω̄_ref``.
+    damping_ratio : float
+        Modal self-damping ratio ``ζ`` used.
+    absorbers : tuple of Absorber
+        The dampers' branches in model form.
+    """
+
+    line: Line
+    wind_speed: float
+    basis: MultiModeBasis
+    params: MultiModeParameters
+    time_unit: float
+    damping_ratio: float
+    absorbers: tuple[Absorber, ...]
+
+    @property
+    def frequencies_hz(self) -> NDArray[np.float64]:
+        """The basis modes' natural frequencies [Hz]."""
+        return self.basis.omegas / (2.0 * math.pi * time_scale(self.line))
+
+    def to_hz(self, omega: float) -> float:
+        """A frequency of the model's time unit in Hz."""
+        return float(omega) / (2.0 * math.pi * self.time_unit)
+
+
+def band_modes(line: Line, wind_speed: float, count: int) -> NDArray[np.int64]:
+    """The ``count`` coupled modes whose frequencies lie nearest ``St U/D``, ascending."""
+    if not 1 <= count <= 15:
+        raise ValueError(f"modes: must be in [1, 15], got {count}")
+    f_s = shedding_frequency(line, wind_speed)
+    c = math.sqrt(line.tension / line.mass)
+    top = math.ceil(2.0 * line.span * f_s / c) + count + 2 + 2 * len(model_absorbers(
+        line.dampers, line.span, line.mass, line.ei))
+    absorbers = model_absorbers(line.dampers, line.span, line.mass, line.ei)
+    f = natural_frequencies(tension_parameter(line), absorbers, top) / (
+        2.0 * math.pi * time_scale(line))
+    order = np.argsort(np.abs(f - f_s), kind="stable")[:count]
+    return np.sort(order + 1)
+
+
+def equivalent_damping_ratio(line: Line, amplitude: float, frequency: float) -> float:
+    """``ζ = 2 P_d/(m ω³ y²)``: the viscous ratio that dissipates the power law's ``P_d`` at
+    antinode amplitude ``amplitude`` [m] and ``frequency`` [Hz]."""
+    from vivgym.lines.energy_balance import self_damping_power
+
+    omega = 2.0 * math.pi * frequency
+    power = self_damping_power(line, amplitude, frequency)
+    return 2.0 * power / (line.mass * omega**3 * amplitude**2)
+
+
+def line_model(line: Line, wind_speed: float | None = None, modes: int = 7,
+               damping_ratio: float | None = None) -> LineModel:
+    """The multi-mode model of ``line`` at ``wind_speed`` on the ``modes`` coupled modes
+    nearest the shedding frequency (module docstring).
+
+    ``damping_ratio`` overrides the line's (``None``: the line's ``self_damping.ratio``, else
+    ``1e-3``, a starting value for the power-law fixed point).
+    """
+    u = line.wind_speed if wind_speed is None else float(wind_speed)
+    absorbers = model_absorbers(line.dampers, line.span, line.mass, line.ei)
+    numbers = band_modes(line, u, modes)
+    basis = multimode_basis(tension_parameter(line), absorbers, numbers)
+    t0 = time_scale(line)
+    f_s = shedding_frequency(line, u)
+    omega_s = 2.0 * math.pi * f_s * t0
+    reference = float(basis.omegas[np.argmin(np.abs(basis.omegas - omega_s))])
+    zeta = (damping_ratio if damping_ratio is not None else
+            line.damping_ratio if line.damping_ratio is not None else 1e-3)
+    C_L0 = line.lift_coefficient
+    acceleration = line.coupling == "acceleration"
+    params = multimode_parameters(
+        basis, s=tension_parameter(line), lam=line.ea * line.diameter**2 / line.ei,
+        mu=zeta * reference, f_L=line.air_density * u**2 * line.span**4 / (2.0 * line.ei),
+        alpha=math.pi * line.strouhal * line.drag_coefficient, omega_s=omega_s,
+        G=line.van_der_pol / C_L0**2, C_L0=C_L0,
+        F=0.0 if acceleration else line.velocity_coupling,
+        A=0.5 * C_L0 * line.acceleration_coupling if acceleration else 0.0,
+        alpha1=[a.alpha1 for a in absorbers], alpha2=[a.alpha2 for a in absorbers],
+        k=[a.k for a in absorbers], gamma=[a.gamma for a in absorbers],
+        c=[a.c for a in absorbers])
+    return LineModel(line=line, wind_speed=u, basis=basis,
+                     params=params.in_time_unit(1.0 / reference), time_unit=t0 / reference,
+                     damping_ratio=float(zeta), absorbers=absorbers)

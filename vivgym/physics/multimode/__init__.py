@@ -1,0 +1,12 @@
+"""The multi-mode model: the Galerkin ROM on ``K`` coupled modes with the wake projected on
+the same modes, its batched integrator, and its multiple-scales slow flow.
+
+- :mod:`~vivgym.physics.multimode.basis` — the modes and their integrals;
+- :mod:`~vivgym.physics.multimode.equations` — the ROM (parameters, linear and cubic terms,
+  energy);
+- :mod:`~vivgym.physics.multimode.lawson` — the batched Lawson-RK4 integrator;
+- :mod:`~vivgym.physics.multimode.slowflow` — the slow flow and its steady states.
+
+For ``K = 1`` each reduces to the single-mode model of :mod:`vivgym.physics.rom` and
+:mod:`vivgym.physics.slowflow` (tested to round-off).
+"""

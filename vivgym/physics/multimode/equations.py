@@ -1,0 +1,365 @@
+"""The multi-mode Galerkin ROM of cable, absorbers and wake (``../shared/physics.md`` §3, §7).
+
+With ``w = Σ_j Y_j y_j``, ``Q = Σ_j Y_j q_j`` (the same ``K`` shapes, :mod:`.basis`), the
+absorbers as point forces and their clamps as point masses, the energy (weak) form gives::
+
+    M ÿ + D ẏ + K y + (λ/2)(yᵀS y) S y + Σ_p Y_p R_p = f_L B q
+    α2p v̈_p = R_p,        R_p = k_p r_p + γ_p r_p³ + c_p ṙ_p,   r_p = Y_pᵀ y − v_p
+    B q̈ − ω̄_s G (C_L0² B q̇ − 4 W(q, q, q̇)) + ω̄_s² B q = ω̄_s F̄ B ẏ + A B ÿ
+
+    M = B + Σ α1p Y_p Y_pᵀ,   D = 2μ̄ B + 2 f_L ᾱ B/ω̄_s,   K = C + 2s² S,
+    W(q, q, q̇)_i = Σ_jkl W_ijkl q_j q_k q̇_l
+
+(``B``, ``S``, ``C``, ``W``: overlap, slope, curvature and quartic integrals). ``F̄`` is the
+paper's velocity coupling, ``A`` an optional acceleration coupling (Facchinetti et al. 2004;
+0 in the paper). For ``K = 1`` this is exactly :mod:`vivgym.physics.rom` (``M = b1 + Σα1p
+Y_p²``, ``κ = λ b2²/2``, ``4 b12/b1``); with damping, stall, lift and both couplings off it
+conserves :func:`energy`.
+
+State ``x = (y_1, ẏ_1, …, y_K, ẏ_K, q_1, q̇_1, …, q_K, q̇_K, v_1, v̇_1, …)``: for ``K = 1`` the
+layout of the single-mode ROM; velocities sit in the odd rows. Parameters travel as one flat
+vector per trajectory (:func:`parameter_layout`), so that a batch with different parameters
+is one 2-D array, and the model is invariant in form under a change of time unit
+(:meth:`MultiModeParameters.in_time_unit`).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+
+import numba
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from vivgym.params import System
+from vivgym.physics.multimode.basis import MultiModeBasis
+
+__all__ = [
+    "MultiModeParameters",
+    "cubic_terms",
+    "energy",
+    "linear_matrix",
+    "linear_terms",
+    "multimode_parameters",
+    "parameter_layout",
+    "rhs",
+    "state_size",
+    "system_parameters",
+]
+
+
+def state_size(modes: int, n_absorbers: int) -> int:
+    """Length ``4K + 2n`` of the state."""
+    return 4 * modes + 2 * n_absorbers
+
+
+def _pairs(modes: int) -> int:
+    return modes * (modes + 1) // 2
+
+
+def parameter_layout(modes: int, n_absorbers: int) -> dict[str, int]:
+    """Offsets of the blocks of the flat parameter vector, and its length ``"size"``.
+
+    Head (7): ``ω̄_s``, ``G C_L0²``, ``4G``, ``F̄`` and ``A`` (the wake ones times the wake
+    switch), ``λ/2``, wake switch. Then, row-major: ``−M⁻¹K``, ``−M⁻¹D``, ``M⁻¹ f_L B``,
+    ``M⁻¹S``, ``S`` (K × K each), the wake tensor ``(B⁻¹W)_{i l (jk)}`` over pairs ``j ≤ k``
+    (off-diagonal pairs doubled), and per absorber ``Y_p`` (K), ``M⁻¹Y_p`` (K), ``1/α2p``,
+    ``k_p``, ``γ_p``, ``c_p``.
+    """
+    k2 = modes * modes
+    out = {"head": 0, "stiffness": 7}
+    out["damping"] = out["stiffness"] + k2
+    out["lift"] = out["damping"] + k2
+    out["stretch"] = out["lift"] + k2
+    out["slope"] = out["stretch"] + k2
+    out["wake"] = out["slope"] + k2
+    out["absorbers"] = out["wake"] + k2 * _pairs(modes)
+    out["stride"] = 2 * modes + 4
+    out["size"] = out["absorbers"] + out["stride"] * n_absorbers
+    return out
+
+
+@dataclass(frozen=True)
+class MultiModeParameters:
+    """Explicit physical parameters of the multi-mode ROM (module docstring).
+
+    Attributes
+    ----------
+    mass, damping, stiffness : ndarray, shape (K, K)
+        ``M``, ``D`` (structural and stall), ``K``.
+    slope : ndarray, shape (K, K)
+        ``S = ∫Y_i'Y_j'``.
+    lam : float
+        Mid-plane stretching coefficient ``λ``.
+    lift : ndarray, shape (K, K)
+        ``f_L B``: modal lift per unit wake coordinate.
+    overlap : ndarray, shape (K, K)
+        ``B``: the wake's mass matrix.
+    quartic : ndarray, shape (K, K, K, K)
+        ``W``.
+    omega_s, G, C_L0, F, A : float
+        Shedding frequency and wake parameters (``A``: acceleration coupling).
+    wake : bool
+        Van der Pol wake on.
+    y_absorbers : ndarray, shape (n, K)
+        ``Y_j(ξ_p)``.
+    alpha2, k, gamma, c : ndarray, shape (n,)
+        Absorbers' suspended masses, linear and cubic stiffness, damping.
+    """
+
+    mass: NDArray[np.float64]
+    damping: NDArray[np.float64]
+    stiffness: NDArray[np.float64]
+    slope: NDArray[np.float64]
+    lam: float
+    lift: NDArray[np.float64]
+    overlap: NDArray[np.float64]
+    quartic: NDArray[np.float64]
+    omega_s: float
+    G: float
+    C_L0: float
+    F: float
+    A: float
+    wake: bool
+    y_absorbers: NDArray[np.float64]
+    alpha2: NDArray[np.float64]
+    k: NDArray[np.float64]
+    gamma: NDArray[np.float64]
+    c: NDArray[np.float64]
+
+    @property
+    def modes(self) -> int:
+        """``K``."""
+        return self.mass.shape[0]
+
+    @property
+    def n_absorbers(self) -> int:
+        """``n``."""
+        return len(self.alpha2)
+
+    def in_time_unit(self, unit: float) -> MultiModeParameters:
+        """The same model with time measured in units of ``unit`` times the present one
+        (``τ' = τ/unit``): every rate scales by ``unit`` (``D``, ``c_p``, ``ω̄_s``), every
+        stiffness and force per displacement by ``unit²`` (``K``, ``λ``, ``f_L``, ``k_p``,
+        ``γ_p``); ``G``, ``C_L0``, ``F̄``, ``A`` and the masses are unchanged."""
+        u, u2 = float(unit), float(unit) ** 2
+        return dataclasses.replace(
+            self, damping=self.damping * u, stiffness=self.stiffness * u2, lam=self.lam * u2,
+            lift=self.lift * u2, omega_s=self.omega_s * u, k=self.k * u2,
+            gamma=self.gamma * u2, c=self.c * u)
+
+    @property
+    def vector(self) -> NDArray[np.float64]:
+        """The flat parameter vector of the kernels (:func:`parameter_layout`)."""
+        K, n = self.modes, self.n_absorbers
+        lay = parameter_layout(K, n)
+        inv_mass = np.linalg.inv(self.mass)
+        on = 1.0 if self.wake else 0.0
+        out = np.empty(lay["size"])
+        out[:7] = [self.omega_s, on * self.G * self.C_L0 ** 2, on * 4.0 * self.G, on * self.F,
+                   on * self.A, 0.5 * self.lam, on]
+        for name, matrix in (("stiffness", -inv_mass @ self.stiffness),
+                             ("damping", -inv_mass @ self.damping),
+                             ("lift", inv_mass @ self.lift), ("stretch", inv_mass @ self.slope),
+                             ("slope", self.slope)):
+            out[lay[name]:lay[name] + K * K] = matrix.ravel()
+        wake = np.einsum("im,mjkl->iljk", np.linalg.inv(self.overlap), self.quartic)
+        rows, cols = np.triu_indices(K)
+        doubled = np.where(rows == cols, 1.0, 2.0)
+        out[lay["wake"]:lay["absorbers"]] = (wake[:, :, rows, cols] * doubled).ravel()
+        for p in range(n):
+            base = lay["absorbers"] + lay["stride"] * p
+            yp = self.y_absorbers[p]
+            out[base:base + K] = yp
+            out[base + K:base + 2 * K] = inv_mass @ yp
+            out[base + 2 * K:base + 2 * K + 4] = [1.0 / self.alpha2[p], self.k[p],
+                                                  self.gamma[p], self.c[p]]
+        return out
+
+
+def multimode_parameters(basis: MultiModeBasis, *, s: float, lam: float, mu: float,
+                         f_L: float, alpha: float, omega_s: float, G: float, C_L0: float,
+                         F: float, A: float = 0.0, wake: bool = True,
+                         alpha1: ArrayLike = (), alpha2: ArrayLike = (), k: ArrayLike = (),
+                         gamma: ArrayLike = (), c: ArrayLike = ()) -> MultiModeParameters:
+    """Assemble the ROM matrices of a cable on ``basis`` (module docstring), in the paper's
+    dimensionless variables (time unit ``T₀``; physical, unstarred values).
+
+    ``mu`` is ``μ̄`` (distributed damping ``2μ̄ẇ``), ``alpha`` the stall parameter ``ᾱ``;
+    absorber arrays follow ``basis.y_absorbers``' rows.
+    """
+    if not omega_s > 0.0:
+        raise ValueError(f"omega_s: must be > 0, got {omega_s!r}")
+    y_p = np.asarray(basis.y_absorbers, dtype=float)
+    arrays = [np.asarray(a, dtype=float).reshape(-1) for a in (alpha1, alpha2, k, gamma, c)]
+    if any(len(a) != len(y_p) for a in arrays):
+        raise ValueError("absorbers: alpha1, alpha2, k, gamma and c need one entry per "
+                         f"absorber of the basis ({len(y_p)})")
+    a1, a2, kk, gg, cc = arrays
+    B = basis.overlap
+    return MultiModeParameters(
+        mass=B + np.einsum("p,pi,pj->ij", a1, y_p, y_p),
+        damping=(2.0 * mu + 2.0 * f_L * alpha / omega_s) * B,
+        stiffness=basis.curvature + 2.0 * s * s * basis.slope,
+        slope=basis.slope.copy(), lam=float(lam), lift=f_L * B, overlap=B.copy(),
+        quartic=basis.quartic, omega_s=float(omega_s), G=float(G), C_L0=float(C_L0),
+        F=float(F), A=float(A), wake=bool(wake), y_absorbers=y_p, alpha2=a2, k=kk,
+        gamma=gg, c=cc)
+
+
+@numba.njit(cache=True, inline="always")
+def linear_terms(x: NDArray, p: NDArray, out: NDArray, columns: int, K: int, n: int
+                 ) -> None:
+    """Write the linear part of ``ẋ`` into ``out`` (shape ``(d, C)``, states as columns;
+    ``p`` of shape ``(P, C)``); ``K`` modes and ``n`` absorbers passed explicitly so that a
+    caller compiled for fixed values gets constant loop bounds."""
+    st = 7
+    dm = st + K * K
+    lf = dm + K * K
+    ab = st + 5 * K * K + K * K * (K * (K + 1) // 2)
+    stride = 2 * K + 4
+    wq = 2 * K
+    va = 4 * K
+    for b in range(columns):
+        for i in range(K):
+            acc = 0.0
+            for j in range(K):
+                acc += (p[st + K * i + j, b] * x[2 * j, b]
+                        + p[dm + K * i + j, b] * x[2 * j + 1, b]
+                        + p[lf + K * i + j, b] * x[wq + 2 * j, b])
+            out[2 * i + 1, b] = acc
+            out[2 * i, b] = x[2 * i + 1, b]
+    for m in range(n):
+        base = ab + stride * m
+        for b in range(columns):
+            r = -x[va + 2 * m, b]
+            rd = -x[va + 2 * m + 1, b]
+            for j in range(K):
+                r += p[base + j, b] * x[2 * j, b]
+                rd += p[base + j, b] * x[2 * j + 1, b]
+            reaction = p[base + 2 * K + 1, b] * r + p[base + 2 * K + 3, b] * rd
+            for i in range(K):
+                out[2 * i + 1, b] -= p[base + K + i, b] * reaction
+            out[va + 2 * m, b] = x[va + 2 * m + 1, b]
+            out[va + 2 * m + 1, b] = reaction * p[base + 2 * K, b]
+    for b in range(columns):
+        ws = p[0, b]
+        for i in range(K):
+            out[wq + 2 * i, b] = x[wq + 2 * i + 1, b]
+            out[wq + 2 * i + 1, b] = (ws * (p[1, b] * x[wq + 2 * i + 1, b]
+                                            + p[3, b] * x[2 * i + 1, b])
+                                      - ws * ws * x[wq + 2 * i, b]
+                                      + p[4, b] * out[2 * i + 1, b])
+
+
+@numba.njit(cache=True, inline="always")
+def cubic_terms(x: NDArray, p: NDArray, out: NDArray, columns: int, K: int, n: int) -> None:
+    """Write the cubic part of ``ẋ`` (stretching, absorber cubic springs, wake saturation;
+    layout as :func:`linear_terms`). Only the velocity rows are nonzero."""
+    st = 7
+    sr = st + 3 * K * K
+    sl = sr + K * K
+    wk = sl + K * K
+    pairs = K * (K + 1) // 2
+    ab = wk + K * K * pairs
+    stride = 2 * K + 4
+    wq = 2 * K
+    va = 4 * K
+    for b in range(columns):
+        stretch = 0.0
+        for i in range(K):
+            acc = 0.0
+            for j in range(K):
+                acc += p[sl + K * i + j, b] * x[2 * j, b]
+            stretch += x[2 * i, b] * acc
+        stretch *= p[5, b]
+        for i in range(K):
+            acc = 0.0
+            for j in range(K):
+                acc += p[sr + K * i + j, b] * x[2 * j, b]
+            out[2 * i, b] = 0.0
+            out[2 * i + 1, b] = -stretch * acc
+    for m in range(n):
+        base = ab + stride * m
+        for b in range(columns):
+            r = -x[va + 2 * m, b]
+            for j in range(K):
+                r += p[base + j, b] * x[2 * j, b]
+            reaction = p[base + 2 * K + 2, b] * r * r * r
+            for i in range(K):
+                out[2 * i + 1, b] -= p[base + K + i, b] * reaction
+            out[va + 2 * m, b] = 0.0
+            out[va + 2 * m + 1, b] = reaction * p[base + 2 * K, b]
+    for b in range(columns):
+        gain = p[0, b] * p[2, b]
+        for i in range(K):
+            total = 0.0
+            for m in range(K):
+                acc = 0.0
+                q = 0
+                for j in range(K):
+                    for k in range(j, K):
+                        acc += p[wk + (K * i + m) * pairs + q, b] * x[wq + 2 * j, b] * x[
+                            wq + 2 * k, b]
+                        q += 1
+                total += acc * x[wq + 2 * m + 1, b]
+            out[wq + 2 * i, b] = 0.0
+            out[wq + 2 * i + 1, b] = -gain * total + p[4, b] * out[2 * i + 1, b]
+
+
+@numba.njit(cache=True)
+def rhs(x: NDArray, p: NDArray, K: int, n: int) -> NDArray:
+    """Full right-hand side ``ẋ = f(x; p)`` for one state (shape ``(d,)``) or states as
+    columns (shape ``(d, C)`` with ``p`` of shape ``(P, C)``)."""
+    x2 = x.reshape((x.shape[0], -1))
+    p2 = p.reshape((p.shape[0], -1))
+    out = np.empty_like(x2)
+    tmp = np.empty_like(x2)
+    linear_terms(x2, p2, out, x2.shape[1], K, n)
+    cubic_terms(x2, p2, tmp, x2.shape[1], K, n)
+    out += tmp
+    return out.reshape(x.shape)
+
+
+def linear_matrix(p: NDArray, K: int, n: int) -> NDArray[np.float64]:
+    """The matrix ``L`` with ``L x = linear_terms(x)`` for one parameter vector ``p``."""
+    p = np.ascontiguousarray(p, dtype=float)
+    d = state_size(K, n)
+    matrix = np.empty((d, d))
+    linear_terms(np.eye(d), np.repeat(p[:, None], d, axis=1), matrix, d, K, n)
+    return matrix
+
+
+def energy(x: ArrayLike, params: MultiModeParameters) -> NDArray[np.float64]:
+    """``½ẏᵀMẏ + ½Σα2p v̇_p² + ½yᵀKy + (λ/8)(yᵀSy)² + Σ(½k_p r_p² + ¼γ_p r_p⁴)``, conserved
+    with damping, stall, lift and the couplings off."""
+    x = np.asarray(x, dtype=float)
+    K = params.modes
+    y, yd = x[..., 0:2 * K:2], x[..., 1:2 * K:2]
+    v, vd = x[..., 4 * K::2], x[..., 4 * K + 1::2]
+    r = y @ params.y_absorbers.T - v
+    quad = np.einsum("...i,ij,...j->...", y, params.slope, y)
+    return (0.5 * np.einsum("...i,ij,...j->...", yd, params.mass, yd)
+            + 0.5 * np.sum(params.alpha2 * vd ** 2, axis=-1)
+            + 0.5 * np.einsum("...i,ij,...j->...", y, params.stiffness, y)
+            + params.lam / 8.0 * quad ** 2
+            + np.sum(0.5 * params.k * r ** 2 + 0.25 * params.gamma * r ** 4, axis=-1))
+
+
+def system_parameters(system: System, basis: MultiModeBasis, omega_s: float
+                      ) -> MultiModeParameters:
+    """:func:`multimode_parameters` of a paper parameter set (starred values converted with
+    :meth:`System.physical`), the multi-mode counterpart of
+    :func:`vivgym.physics.rom.rom_parameters`."""
+    phys = system.physical()
+    cab, wake, absorbers = phys.cable, phys.wake, phys.absorbers
+    if len(absorbers) != len(basis.y_absorbers):
+        raise ValueError("basis: computed for a different number of absorbers")
+    return multimode_parameters(
+        basis, s=cab.s, lam=cab.lam, mu=cab.mu, f_L=cab.f_L, alpha=cab.alpha,
+        omega_s=omega_s, G=wake.G, C_L0=wake.C_L0, F=wake.F,
+        wake=phys.lift.model == "wake",
+        alpha1=[a.alpha1 for a in absorbers], alpha2=[a.alpha2 for a in absorbers],
+        k=[a.k for a in absorbers], gamma=[a.gamma for a in absorbers],
+        c=[a.c for a in absorbers])
