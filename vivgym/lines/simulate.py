@@ -14,7 +14,7 @@ modal amplitude), and the bending amplitude and stress at the clamp of
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -24,7 +24,8 @@ from vivgym.lines.config import Line
 from vivgym.lines.model import LineModel, equivalent_damping_ratio, line_model
 from vivgym.lines.stress import bending_amplitude, poffenberger_swart
 from vivgym.physics.multimode.lawson import MultiModeLawson
-from vivgym.physics.multimode.slowflow import SteadyState, slow_flow_model, steady_state
+from vivgym.physics.multimode.slowflow import slow_flow_model
+from vivgym.physics.multimode.steady import SteadyState, steady_state
 
 __all__ = ["BACKENDS", "LineResponse", "rom_response", "simulate_line", "slowflow_response"]
 
@@ -47,9 +48,15 @@ class LineResponse:
     b : ndarray, shape (K,), complex
         Wake amplitudes ``B_j`` (same convention).
     frequency_hz : float
-        Response frequency.
+        Response frequency (of the largest mode).
     steady : bool
-        Whether a steady state was reached.
+        Whether the amplitudes stopped changing.
+    coherent : bool
+        Every mode at one frequency (a relative equilibrium of the slow flow); else the
+        modes vibrate at their own frequencies.
+    y_max_m : float
+        Antinode amplitude [m, zero to peak]: ``max_x |W|``, for a multi-frequency state
+        ``max_x Σ_j |Y_j(x)| 2|A_j| D``, which the phases reach in time.
     """
 
     model: LineModel
@@ -57,6 +64,7 @@ class LineResponse:
     b: NDArray[np.complex128]
     frequency_hz: float
     steady: bool
+    coherent: bool
     y_max_m: float
 
     @property
@@ -75,6 +83,7 @@ class LineResponse:
         return {"y_max_m": self.y_max_m, "y_max_over_d": self.y_max_m / line.diameter,
                 "frequency_hz": self.frequency_hz, "dominant_mode": self.dominant_mode,
                 "yb_m": yb, "stress_pa": stress, "steady": bool(self.steady),
+                "single_frequency": bool(self.coherent),
                 "wind_speed_m_s": self.model.wind_speed,
                 "modes": self.model.basis.modes.tolist(),
                 "modal_antinode_m": (2.0 * math.sqrt(2.0) * np.abs(self.y)
@@ -82,14 +91,17 @@ class LineResponse:
                 "damping_ratio": self.model.damping_ratio}
 
 
+def _grid(model: LineModel) -> NDArray[np.float64]:
+    """The basis shapes on a grid of the span, 32 points per half wave of the highest mode:
+    ``(N, K)``."""
+    xi = np.linspace(0.0, 1.0, 32 * int(model.basis.modes[-1]) + 1)
+    return np.stack([shape(xi) for shape in model.basis.shapes], axis=-1)
+
+
 def _antinode(model: LineModel, amplitudes: NDArray[np.complex128]) -> float:
-    """``max_ξ 2|Σ_j Y_j(ξ) A_j|`` times ``D`` [m]: the largest amplitude of the standing
-    vibration with complex cable amplitudes ``A_j`` (basis coordinates)."""
-    top = int(model.basis.modes[-1])
-    xi = np.linspace(0.0, 1.0, 64 * top + 1)
-    shape = model.basis.displacement(xi, amplitudes.real) + 1j * model.basis.displacement(
-        xi, amplitudes.imag)
-    return float(2.0 * np.max(np.abs(shape)) * model.line.diameter)
+    """``max_ξ 2|Σ_j Y_j(ξ) A_j|`` times ``D`` [m]: the largest amplitude of the vibration with
+    complex cable amplitudes ``A_j`` (basis coordinates)."""
+    return float(2.0 * np.max(np.abs(_grid(model) @ amplitudes)) * model.line.diameter)
 
 
 def _seed(model: LineModel) -> tuple[NDArray, NDArray]:
@@ -99,17 +111,20 @@ def _seed(model: LineModel) -> tuple[NDArray, NDArray]:
     return np.zeros(K, dtype=complex), np.full(K, 0.5 * SEED * free, dtype=complex)
 
 
-def slowflow_response(model: LineModel, start: tuple[NDArray, NDArray] | None = None
+def slowflow_response(model: LineModel, start: NDArray | None = None, *, follow: bool = False
                       ) -> tuple[LineResponse, SteadyState]:
-    """The steady state of the slow flow from ``start`` (``(A, B)`` in the model's modal
-    coordinates; default :data:`SEED`)."""
+    """The state the slow flow settles on from ``start`` (``(A, B)`` in its modal
+    coordinates, complex ``2K``; default :data:`SEED`), or (``follow``) the relative
+    equilibrium Newton reaches from ``start`` if it is stable."""
     flow = slow_flow_model(model.params, _model_omegas(model))
-    a0, b0 = _seed(model) if start is None else start
-    state = steady_state(flow, a0, b0)
+    z0 = np.concatenate(_seed(model)) if start is None else np.asarray(start, dtype=complex)
+    state = steady_state(flow, z0, follow=follow and start is not None)
     cable = flow.cable @ state.a
     response = LineResponse(model=model, y=cable, b=state.b,
                             frequency_hz=model.to_hz(model.params.omega_s + state.nu),
-                            steady=state.steady, y_max_m=_antinode(model, cable))
+                            steady=state.steady, coherent=state.coherent,
+                            y_max_m=float(2.0 * state.envelope(_grid(model) @ flow.cable)
+                                          * model.line.diameter))
     return response, state
 
 
@@ -120,12 +135,14 @@ def _model_omegas(model: LineModel) -> NDArray[np.float64]:
 
 
 def rom_response(model: LineModel, start: NDArray | None = None, *, periods: float | None = None,
-                 window: float = 40.0, steps_per_period: int = 24) -> tuple[LineResponse,
-                                                                             NDArray]:
+                 window: float = 200.0, steps_per_period: int = 24
+                 ) -> tuple[LineResponse, NDArray]:
     """The ROM integrated from ``start`` (state vector; default :data:`SEED`) for ``periods``
-    shedding periods (default 40 decay times of the band), with amplitudes fitted over the
-    last ``window`` periods. Steady when the amplitude of the last window is within 0.5 % of
-    the window before."""
+    shedding periods (default 60 decay times of the band). Each mode's amplitude is its
+    largest swing over the last ``window`` periods and its frequency that of its zero
+    crossings; modes above a tenth of the largest at one frequency (to 1e-4) make a
+    single-frequency state, whose amplitudes are then fitted with their phases. Steady when
+    every amplitude of the last window is within 0.5 % of the window before."""
     p = model.params
     K, n = p.modes, p.n_absorbers
     x0 = np.zeros(4 * K + 2 * n)
@@ -137,29 +154,37 @@ def rom_response(model: LineModel, start: NDArray | None = None, *, periods: flo
     batch = MultiModeLawson(p.vector, K, n, steps_per_period)
     if periods is None:
         decay = float(np.min(np.diag(p.damping) / np.diag(p.mass))) * 0.5
-        periods = 40.0 / decay / (2.0 * math.pi / p.omega_s)
+        periods = 60.0 / decay / (2.0 * math.pi / p.omega_s)
     per_window = round(window * steps_per_period)
     total = max(int(periods * steps_per_period) - 2 * per_window, 0)
     x, _ = batch.advance(x0[None], total)
     x, records = batch.advance(x, 2 * per_window, stride=1)
-    records = records[0]
-    h = batch.h[0]
-    times = h * np.arange(1, len(records) + 1)
-    omega = _dominant_frequency(records[per_window:, 0:2 * K:2], h)
-    late = _complex_amplitudes(records[per_window:, 0:2 * K:2], times[per_window:], omega)
-    early = _complex_amplitudes(records[:per_window, 0:2 * K:2], times[:per_window], omega)
-    wake = _complex_amplitudes(records[per_window:, 2 * K:4 * K:2], times[per_window:], omega)
-    y_late, y_early = _antinode(model, late), _antinode(model, early)
-    steady = abs(y_late - y_early) <= 5e-3 * max(y_late, 1e-30)
-    return LineResponse(model=model, y=late, b=wake, frequency_hz=model.to_hz(omega),
-                        steady=steady, y_max_m=y_late), x[0]
+    y = records[0][:, 0:2 * K:2]
+    h = float(batch.h[0])
+    early = np.max(np.abs(y[:per_window]), axis=0)
+    late = np.max(np.abs(y[per_window:]), axis=0)
+    steady = bool(np.all(np.abs(late - early) <= 5e-3 * np.max(late)))
+    omegas = np.array([_crossing_frequency(y[per_window:, j], h) for j in range(K)])
+    main = int(np.argmax(late))
+    strong = late >= 0.1 * late[main]
+    coherent = bool(np.all(np.abs(omegas[strong] - omegas[main]) <= 1e-4 * omegas[main]))
+    grid = _grid(model)
+    times = h * np.arange(per_window + 1, 2 * per_window + 1)
+    if coherent:
+        amplitudes = _complex_amplitudes(y[per_window:], times, omegas[main])
+        y_max = 2.0 * float(np.max(np.abs(grid @ amplitudes)))
+    else:
+        amplitudes = 0.5 * late.astype(complex)
+        y_max = float(np.max(np.abs(grid) @ late))
+    wake = _complex_amplitudes(records[0][per_window:, 2 * K:4 * K:2], times, omegas[main])
+    return LineResponse(model=model, y=amplitudes, b=wake,
+                        frequency_hz=model.to_hz(omegas[main]), steady=steady,
+                        coherent=coherent, y_max_m=y_max * model.line.diameter), x[0]
 
 
-def _dominant_frequency(y: NDArray, h: float) -> float:
-    """Mean angular frequency of the largest modal coordinate from its upward zero
-    crossings (linear interpolation)."""
-    j = int(np.argmax(np.max(np.abs(y), axis=0)))
-    s = y[:, j]
+def _crossing_frequency(s: NDArray, h: float) -> float:
+    """Mean angular frequency of a sampled signal from its upward zero crossings (linear
+    interpolation)."""
     up = np.flatnonzero((s[:-1] < 0.0) & (s[1:] >= 0.0))
     if len(up) < 2:
         return float("nan")
@@ -185,14 +210,15 @@ def simulate_line(line: Line, wind_speed: float | None = None, modes: int = 7,
     if backend not in BACKENDS:
         raise ValueError(f"backend: must be one of {', '.join(BACKENDS)}, got {backend!r}")
     model = line_model(line, wind_speed, modes)
-    response, _ = slowflow_response(model)
+    response, state = slowflow_response(model)
     if line.damping_ratio is None:
         for _ in range(30):
             zeta = equivalent_damping_ratio(line, max(response.y_max_m, 1e-6 * line.diameter),
                                             response.frequency_hz)
-            model = replace(line_model(line, wind_speed, modes, damping_ratio=zeta))
+            model = line_model(line, wind_speed, modes, damping_ratio=zeta)
             previous = response.y_max_m
-            response, _ = slowflow_response(model)
+            response, state = slowflow_response(model, np.concatenate([state.a, state.b]),
+                                                follow=True)
             if abs(response.y_max_m - previous) <= 5e-3 * max(previous, 1e-30):
                 break
     if backend == "rom":

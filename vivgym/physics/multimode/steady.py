@@ -1,0 +1,255 @@
+"""Steady states of the multi-mode slow flow: relative equilibria by Newton, and settling.
+
+A relative equilibrium ``z(τ) = z₀ e^{iντ}`` (``z = (A, B)``) solves ``f(z₀) = iν z₀``; with
+the phase of its largest entry fixed it is a regular root of ``4K + 1`` real equations in
+``4K + 1`` unknowns (``z₀`` and ``ν``), found by Newton (compiled, finite-difference Jacobian).
+Its stability is that of the flow in the frame rotating with ``ν``: the eigenvalues of
+``Df − iν``, the phase mode's zero removed.
+
+:func:`steady_state` starts from a given state (a sweep's previous point: the branch is
+followed while it exists and is stable, the hysteresis) or from a seed: the flow is
+integrated (Dormand–Prince 5(4)) until the wake has saturated and the cable's response is
+built up, then polished. When no stable relative equilibrium is near the trajectory (two
+modes beating, say), it integrates on and reports the envelope of the last window, with
+``steady = False``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numba
+import numpy as np
+from numpy.typing import NDArray
+
+from vivgym.physics.multimode.slowflow import SlowFlowModel, slow_rhs
+
+__all__ = ["SteadyState", "relative_equilibrium", "settle", "steady_state"]
+
+_A = np.array([[0, 0, 0, 0, 0, 0],
+               [1 / 5, 0, 0, 0, 0, 0],
+               [3 / 40, 9 / 40, 0, 0, 0, 0],
+               [44 / 45, -56 / 15, 32 / 9, 0, 0, 0],
+               [19372 / 6561, -25360 / 2187, 64448 / 6561, -212 / 729, 0, 0],
+               [9017 / 3168, -355 / 33, 46732 / 5247, 49 / 176, -5103 / 18656, 0],
+               [35 / 384, 0, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84]])
+_E = np.array([71 / 57600, 0, -71 / 16695, 71 / 1920, -17253 / 339200, 22 / 525, -1 / 40])
+"""Dormand–Prince 5(4) tableau (the last row of ``_A`` is the fifth-order solution)."""
+
+
+@numba.njit(cache=True)
+def _flow(z: NDArray, args: tuple, out: NDArray) -> None:
+    K = z.shape[0] // 2
+    da = np.empty(K, dtype=np.complex128)
+    db = np.empty(K, dtype=np.complex128)
+    slow_rhs(z[:K], z[K:], args[0], args[1], args[2], args[3], args[4], args[5], args[6],
+             args[7], args[8], args[9], args[10], da, db)
+    out[:K] = da
+    out[K:] = db
+
+
+@numba.njit(cache=True)
+def _integrate(z: NDArray, args: tuple, duration: float, h: float, rtol: float
+               ) -> tuple[NDArray, float]:
+    """Dormand–Prince 5(4) from ``z`` over ``duration``; returns the end state and the last
+    step."""
+    d = z.shape[0]
+    k = np.empty((7, d), dtype=np.complex128)
+    stage = np.empty(d, dtype=np.complex128)
+    t = 0.0
+    _flow(z, args, k[0])
+    while t < duration:
+        h = min(h, duration - t)
+        for s in range(1, 7):
+            for i in range(d):
+                acc = z[i]
+                for r in range(s):
+                    acc += h * _A[s, r] * k[r, i]
+                stage[i] = acc
+            _flow(stage, args, k[s])
+        err = 0.0
+        for i in range(d):
+            e = 0j
+            for r in range(7):
+                e += _E[r] * k[r, i]
+            scale = rtol * (abs(z[i]) + abs(stage[i])) + 1e-14
+            err = max(err, abs(h * e) / scale)
+        if err <= 1.0:
+            t += h
+            z[:] = stage
+            k[0] = k[6]
+        h *= min(4.0, max(0.2, 0.9 * (1.0 / max(err, 1e-10)) ** 0.2))
+    return z, h
+
+
+@numba.njit(cache=True)
+def _residual(u: NDArray, args: tuple, pivot: int, out: NDArray) -> None:
+    """``f(z) − iνz`` (real and imaginary parts) and ``Im z_pivot`` for ``u = (Re z, Im z,
+    ν)``."""
+    d = (u.shape[0] - 1) // 2
+    z = u[:d] + 1j * u[d:2 * d]
+    f = np.empty(d, dtype=np.complex128)
+    _flow(z, args, f)
+    nu = u[2 * d]
+    for i in range(d):
+        r = f[i] - 1j * nu * z[i]
+        out[i] = r.real
+        out[d + i] = r.imag
+    out[2 * d] = u[d + pivot]
+
+
+@numba.njit(cache=True)
+def _newton(u: NDArray, args: tuple, pivot: int, iterations: int, tol: float
+            ) -> tuple[NDArray, bool, NDArray]:
+    """Newton on :func:`_residual`; returns the root, convergence and the last Jacobian."""
+    n = u.shape[0]
+    d = (n - 1) // 2
+    r = np.empty(n)
+    r1 = np.empty(n)
+    jac = np.empty((n, n))
+    scale = 0.0
+    for i in range(d):
+        scale = max(scale, abs(u[i] + 1j * u[d + i]))
+    for _ in range(iterations):
+        _residual(u, args, pivot, r)
+        for j in range(n):
+            step = 1e-7 * scale if j < 2 * d else 1e-7 * max(abs(u[j]), 1e-3)
+            saved = u[j]
+            u[j] = saved + step
+            _residual(u, args, pivot, r1)
+            u[j] = saved
+            for i in range(n):
+                jac[i, j] = (r1[i] - r[i]) / step
+        delta = np.linalg.solve(jac, -r)
+        for i in range(n):
+            u[i] += delta[i]
+        big = 0.0
+        for i in range(2 * d):
+            big = max(big, abs(delta[i]))
+        if big <= tol * scale:
+            return u, True, jac
+    return u, False, jac
+
+
+@dataclass(frozen=True)
+class SteadyState:
+    """A steady (or settled) state of the slow flow.
+
+    Attributes
+    ----------
+    a, b : ndarray, shape (K,), complex
+        ``A_j``, ``B_j`` at the end (``y_j`` swings ``2|A_j|``).
+    nu : float
+        Rotation rate of a relative equilibrium (response frequency ``ω̄_s + ν``); for a
+        multi-frequency state, that of the largest cable mode.
+    steady : bool
+        The amplitudes ``|A_j|``, ``|B_j|`` no longer change: a stable relative equilibrium
+        (Newton-converged, stable in its rotating frame) or a state in which modes vibrate
+        at their own frequencies with constant amplitudes.
+    coherent : bool
+        A relative equilibrium (every mode at one frequency).
+    time : float
+        Slow time integrated.
+    """
+
+    a: NDArray[np.complex128]
+    b: NDArray[np.complex128]
+    nu: float
+    steady: bool
+    coherent: bool
+    time: float
+
+    def envelope(self, shape: NDArray) -> float:
+        """``max_x |Σ_j Y_j(x) A_j|`` for a relative equilibrium; ``max_x Σ_j |Y_j(x)||A_j|``
+        otherwise (modes at different frequencies pass through every relative phase).
+        ``shape``: the modes on a grid of the span, ``(N, K)``."""
+        if self.coherent:
+            return float(np.max(np.abs(shape @ self.a)))
+        return float(np.max(np.abs(shape) @ np.abs(self.a)))
+
+
+def _rate(z: NDArray, args: tuple) -> float:
+    f = np.empty_like(z)
+    _flow(z, args, f)
+    return float(np.vdot(z[:len(z) // 2], f[:len(z) // 2]).imag
+                 / max(np.vdot(z[:len(z) // 2], z[:len(z) // 2]).real, 1e-300))
+
+
+def relative_equilibrium(model: SlowFlowModel, z: NDArray, nu: float | None = None,
+                         *, iterations: int = 30) -> tuple[NDArray, float, bool, bool]:
+    """Newton from ``z = (A, B)`` (complex, ``2K``) to a relative equilibrium.
+
+    Returns the root, its ``ν``, whether Newton converged, and whether the root is stable.
+    """
+    args = model.arrays()
+    z = np.asarray(z, dtype=np.complex128)
+    d = len(z)
+    pivot = int(np.argmax(np.abs(z[d // 2:]))) + d // 2  # the wake: never zero at lock-in
+    z = z * np.exp(-1j * np.angle(z[pivot]))
+    nu = _rate(z, args) if nu is None else float(nu)
+    u = np.concatenate([z.real, z.imag, [nu]])
+    try:
+        u, ok, jac = _newton(u, args, pivot, iterations, 1e-12)
+    except Exception:  # a singular Jacobian
+        return z, nu, False, False
+    root = u[:d] + 1j * u[d:2 * d]
+    if not ok or not np.all(np.isfinite(u)):
+        return root, float(u[-1]), False, False
+    ev = np.linalg.eigvals(jac[:2 * d, :2 * d])
+    ev = np.delete(ev, int(np.argmin(np.abs(ev))))  # the phase mode
+    stable = bool(np.all(ev.real < 1e-9 * max(1.0, float(np.max(np.abs(ev))))))
+    return root, float(u[-1]), True, stable
+
+
+def settle(model: SlowFlowModel, z: NDArray, duration: float, h: float | None = None
+           ) -> tuple[NDArray, float]:
+    """Integrate from ``z`` over ``duration`` (:func:`_integrate`, rtol 1e-7)."""
+    z = np.array(z, dtype=np.complex128)
+    h = 0.1 / model.omega_s if h is None else h
+    return _integrate(z, model.arrays(), float(duration), h, 1e-7)
+
+
+def steady_state(model: SlowFlowModel, z0: NDArray, *, follow: bool = False,
+                 max_time: float | None = None, tol: float = 1e-3) -> SteadyState:
+    """The state the slow flow settles on from ``z0 = (A, B)``.
+
+    Parameters
+    ----------
+    model : SlowFlowModel
+        The flow.
+    z0 : ndarray, shape (2K,), complex
+        Start: a seed, or (``follow``) the previous state of a sweep.
+    follow : bool
+        Try Newton from ``z0`` first (a branch followed through a sweep).
+    max_time : float, optional
+        Longest slow time integrated (default 200 decay times of the band).
+    tol : float
+        Relative change of the amplitudes between two windows of two decay times below
+        which a multi-frequency state counts as steady.
+    """
+    K = model.modes
+    args = model.arrays()
+    decay = float(np.min(np.diag(model.decay).real))
+    max_time = 200.0 / decay if max_time is None else float(max_time)
+    z = np.asarray(z0, dtype=np.complex128)
+    if follow:
+        root, nu, ok, stable = relative_equilibrium(model, z)
+        if ok and stable:
+            return SteadyState(root[:K], root[K:], nu, True, True, 0.0)
+    t, h = 0.0, None
+    window = 2.0 / decay
+    previous = np.abs(z)
+    tries = 0
+    while t < max_time:
+        z, h = settle(model, z, window, h)
+        t += window
+        if tries < 3:  # a relative equilibrium near the trajectory?
+            tries += 1
+            root, nu, ok, stable = relative_equilibrium(model, z)
+            if ok and stable and np.linalg.norm(np.abs(root) - np.abs(z)) < 0.1 * np.linalg.norm(z):
+                return SteadyState(root[:K], root[K:], nu, True, True, t)
+        amplitudes = np.abs(z)
+        if np.linalg.norm(amplitudes - previous) <= tol * np.linalg.norm(amplitudes):
+            return SteadyState(z[:K], z[K:], _rate(z, args), True, False, t)
+        previous = amplitudes
+    return SteadyState(z[:K], z[K:], _rate(z, args), False, False, t)
