@@ -103,22 +103,28 @@ def _sweep(args: argparse.Namespace) -> int:
         raise ConfigError(f"--wind-min: must be <= --wind-max ({args.wind_max:g}), got "
                           f"{args.wind_min:g}")
     line = _line(args)
-    sweep = wind_sweep(line, args.wind_min, args.wind_max, args.points)
+    sweep = wind_sweep(line, args.wind_min, args.wind_max, args.points, modes=args.modes,
+                       models=not args.energy_balance_only, rom=args.rom)
     if args.plot:
         plot_sweeps(Path(args.plot), {Path(args.config).stem: sweep}, line.diameter)
     if args.json:
         print_json(sweep, indent=2)
         return 0
     rows = sweep["energy_balance"]
-    print(f"{args.config}: energy balance against wind speed ({sweep['models']})")
-    print(f"{'U [m/s]':>8} {'mode':>5} {'f_s [Hz]':>9} {'y_max [mm]':>11} {'y/D':>7} "
-          f"{'Y_b [mm]':>9} {'σ_a [MPa]':>10}")
+    methods = [k for k in ("slowflow_rising", "slowflow_falling", "rom") if k in sweep]
+    print(f"{args.config}: amplitude against wind speed (y_max/D; energy balance"
+          + "".join(f", {k}" for k in methods) + "; mode: lock-in / dominant)")
+    print(f"{'U [m/s]':>8} {'mode':>5} {'f_s [Hz]':>9} {'EBM y/D':>8} {'σ_a [MPa]':>10}"
+          + "".join(f" {k[:16]:>18}" for k in methods))
     for i, u in enumerate(sweep["wind_speed"]):
         stress = rows["stress_pa"][i]
+        cells = "".join(f" {sweep[k]['y_max_over_d'][i]:>10.4f} ({sweep[k]['dominant_mode'][i]:>4})"
+                        + ("  " if sweep[k]["steady"][i] else " ~") for k in methods)
         print(f"{u:>8.3f} {rows['mode'][i]:>5} {rows['shedding_hz'][i]:>9.3f} "
-              f"{1e3 * rows['y_max_m'][i]:>11.4f} {rows['y_max_over_d'][i]:>7.4f} "
-              f"{1e3 * rows['yb_m'][i]:>9.4f} "
-              f"{'' if stress is None else f'{stress / 1e6:>10.3f}'}")
+              f"{rows['y_max_over_d'][i]:>8.4f} "
+              f"{'' if stress is None else f'{stress / 1e6:>10.3f}'}" + cells)
+    if methods:
+        print("(~: not steady within the sweep's settling time)")
     if args.plot:
         print(f"plot: {args.plot}")
     return 0
@@ -169,6 +175,12 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help=f"highest wind speed in m/s, {low:g} to {high:g} (default 7)")
     p.add_argument("--points", type=int_in(2, 1000), default=25,
                    help="wind speeds, 2 to 1000 (default 25)")
+    p.add_argument("--modes", type=int_in(1, 15), default=7,
+                   help="modes around lock-in of the slow flow and ROM (default 7)")
+    p.add_argument("--rom", action="store_true",
+                   help="add the ROM at each point, started from the rising sweep's state")
+    p.add_argument("--energy-balance-only", action="store_true",
+                   help="skip the dynamic models (seconds instead of minutes)")
     p.add_argument("--plot", default=None, help="write a PNG of amplitude and stress here")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(run=_sweep)

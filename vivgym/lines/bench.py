@@ -50,11 +50,16 @@ def bench_multimode(*, batch_size: int = 256, periods: float = 200.0, modes: int
     t_one = _best(lambda: one.advance(x1, steps), repeats)
     t_many = _best(lambda: many.advance(xm, steps), repeats)
     steady_model = line_model(line, 6.0, modes, damping_ratio=8.9e-4)
-    slowflow_response(steady_model)
+    _, state = slowflow_response(steady_model)
     t_steady = _best(lambda: slowflow_response(steady_model), repeats)
+    # along a sweep: the next wind's state by Newton from this one
+    next_model = line_model(line, 6.05, modes, damping_ratio=8.9e-4,
+                            numbers=steady_model.basis.modes)
+    start = np.concatenate([state.a, state.b])
+    t_follow = _best(lambda: slowflow_response(next_model, start, follow=True), repeats)
     rate_one = batch_size * periods / t_one
     rate_many = batch_size * periods / t_many
     return {"batch_size": batch_size, "modes": modes,
             "single_mode_periods_per_s": rate_one, "multimode_periods_per_s": rate_many,
             "ratio": rate_many / rate_one, "target_ratio": 1.0 / modes,
-            "slowflow_steady_s": t_steady}
+            "slowflow_steady_s": t_steady, "slowflow_follow_s": t_follow}

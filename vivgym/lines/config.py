@@ -10,7 +10,7 @@ A line file (YAML, validated here; every key below, nothing else)::
     wind: {speed: 3.0, strouhal: 0.2, air_density: 1.204}   # m/s, -, kg/m³
     self_damping: {k: 1.864, l: 2.44, m: 5.63, n: 2.76}    # P_d = k y^l f^m / T^n (optional)
     wake: {lift_coefficient: 0.3, van_der_pol: 0.3, coupling: acceleration,
-           acceleration_coupling: 12.0, velocity_coupling: 1.0, drag_coefficient: 2.0}
+           acceleration_coupling: 12.0, velocity_coupling: 0.2, drag_coefficient: 0.7}
 
 The conductor block may also give ``wire_diameter`` and ``wire_modulus`` (outer wires, for the
 bending stress; a catalog conductor has them). ``self_damping``: Noiseux's (1991) exponents by
@@ -106,7 +106,8 @@ class Line:
     acceleration_coupling, velocity_coupling : float
         Facchinetti's ``A`` (acceleration form) and the paper-form ``F̄`` (velocity form).
     drag_coefficient : float
-        ``C_D`` of the fluid damping ``C_D ρ U D/2`` per unit velocity and length.
+        ``C_D`` of the fluid damping ``C_D ρ U D/2`` per unit velocity and length (0.7:
+        calibrated on Griffin's curve, :mod:`vivgym.lines.griffin`).
     """
 
     diameter: float
@@ -129,8 +130,8 @@ class Line:
     van_der_pol: float = 0.3
     coupling: str = "acceleration"
     acceleration_coupling: float = 12.0
-    velocity_coupling: float = 1.0
-    drag_coefficient: float = 2.0
+    velocity_coupling: float = 0.2
+    drag_coefficient: float = 0.7
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)
@@ -167,7 +168,7 @@ def _conductor(block: object) -> dict[str, Any]:
 
 WAKE_DEFAULTS: dict[str, Any] = {
     "lift_coefficient": 0.3, "van_der_pol": 0.3, "coupling": "acceleration",
-    "acceleration_coupling": 12.0, "velocity_coupling": 1.0, "drag_coefficient": 2.0}
+    "acceleration_coupling": 12.0, "velocity_coupling": 0.2, "drag_coefficient": 0.7}
 """Defaults of the line file's ``wake`` block (sources: :mod:`vivgym.lines.model`)."""
 
 

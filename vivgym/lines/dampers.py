@@ -11,6 +11,9 @@ a line file::
           - {mass: 1.6, frequency: 9.0, damping_ratio: 0.05}
           - {mass: 1.0, frequency: 28.0, damping_ratio: 0.05}
 
+A damper may instead name an entry of :data:`DAMPER_CATALOG`, ``{catalog: NAME, position:
+1.2}``.
+
 Each branch becomes one absorber of the model (:class:`vivgym.params.Absorber`) at
 ``ξ = position/L``: suspended mass ``α2 = M_b/(m L)``, stiffness ``k = α2 ω_b²`` and dashpot
 ``c = 2 ζ α2 ω_b`` with ``ω_b = 2π f_b T₀`` (``T₀ = L² sqrt(m/EI)``), so that its resonance is
@@ -28,7 +31,7 @@ from vivgym.errors import ConfigError
 from vivgym.params import Absorber
 from vivgym.validation import check_keys, check_mapping, check_number
 
-__all__ = ["MAX_BRANCHES", "MAX_DAMPERS", "Branch", "Damper", "damper_power",
+__all__ = ["DAMPER_CATALOG", "MAX_BRANCHES", "MAX_DAMPERS", "Branch", "Damper", "damper_power",
            "dynamic_stiffness", "model_absorbers", "parse_dampers"]
 
 MAX_DAMPERS, MAX_BRANCHES = 20, 8
@@ -52,6 +55,26 @@ class Damper:
     branches: tuple[Branch, ...]
 
 
+DAMPER_CATALOG: dict[str, dict] = {
+    "generic_2r_medium": {
+        "clamp_mass": 0.8,
+        "branches": [{"mass": 1.6, "frequency": 9.0, "damping_ratio": 0.1},
+                     {"mass": 1.0, "frequency": 28.0, "damping_ratio": 0.1}],
+        "about": "two resonances (9 and 28 Hz) for conductors of 25-32 mm",
+    },
+    "generic_2r_large": {
+        "clamp_mass": 1.0,
+        "branches": [{"mass": 2.4, "frequency": 7.0, "damping_ratio": 0.1},
+                     {"mass": 1.5, "frequency": 22.0, "damping_ratio": 0.1}],
+        "about": "two resonances (7 and 22 Hz), heavier, for conductors of 30-40 mm",
+    },
+}
+"""Generic Stockbridge dampers: a clamp and two branches. These are illustrative numbers of
+the size and tuning of common two-resonance dampers, NOT a manufacturer's data; a real
+damper's masses, resonances and damping come from its data sheet or a forced-response test
+(IEEE Std 664), and go into a line file as ``clamp_mass`` and ``branches``."""
+
+
 def parse_dampers(data: object, span: float) -> tuple[Damper, ...]:
     """Validated dampers of a line file's ``dampers`` list (errors name ``dampers[i]…``)."""
     if not isinstance(data, list):
@@ -61,7 +84,15 @@ def parse_dampers(data: object, span: float) -> tuple[Damper, ...]:
     out = []
     for i, block in enumerate(data):
         key = f"dampers[{i}]"
-        block = check_mapping(block, key)
+        block = dict(check_mapping(block, key))
+        if "catalog" in block:
+            check_keys(block, key, required=("catalog", "position"))
+            name = block.pop("catalog")
+            if name not in DAMPER_CATALOG:
+                raise ConfigError(f"{key}.catalog: no damper {name!r} (have: "
+                                  f"{', '.join(DAMPER_CATALOG)})")
+            entry = DAMPER_CATALOG[name]
+            block.update(clamp_mass=entry["clamp_mass"], branches=entry["branches"])
         check_keys(block, key, required=("position", "branches"), optional=("clamp_mass",))
         position = check_number(block["position"], f"{key}.position", 0.0, span,
                                 low_open=True, high_open=True)

@@ -29,9 +29,14 @@ given, else the power law's equivalent ratio at the amplitude reached,
 fixed point on the slow flow's amplitude.
 
 Wake defaults and sources: ``C_L0 = 0.3``, ``ε = 0.3`` and ``A = 12`` are Facchinetti et al.
-(2004, J. Fluids Struct. 19:123–140), who fitted them to Griffin's peak-amplitude data and
-to lock-in ranges; ``C_D = 2.0`` and the fluid damping ``γ Ω_s ρ D²``, ``γ = C_D/(4π St)``,
-are theirs too (it equals ``ρ U D C_D/2`` above).
+(2004, J. Fluids Struct. 19:123–140), who fitted them to lock-in data; their fluid damping
+``γ Ω_s ρ D²``, ``γ = C_D/(4π St)``, is the term ``(C_D/2) ρ U D`` above (the paper's stall
+term, ``ᾱ = π St C_D``). With their ``C_D = 2`` the lock-in amplitude of a single-mode span
+stays below 0.26 D at any damping, a fifth of Griffin's curve; ``C_D = 0.7`` is calibrated
+so that the model follows the curve within a factor 2 from ``S_G = 0.01`` to 7
+(:mod:`vivgym.lines.griffin`, docs/lines.md §9). The velocity form's ``F̄ = 0.2`` is the one
+value whose peaks stay inside the lock-in band; larger ones pull the peak to ever lower
+``ω_n/Ω_s`` (docs/lines.md §9), which is why the acceleration form is the default.
 """
 
 from __future__ import annotations
@@ -119,16 +124,17 @@ def equivalent_damping_ratio(line: Line, amplitude: float, frequency: float) -> 
 
 
 def line_model(line: Line, wind_speed: float | None = None, modes: int = 7,
-               damping_ratio: float | None = None) -> LineModel:
+               damping_ratio: float | None = None, numbers: NDArray | None = None
+               ) -> LineModel:
     """The multi-mode model of ``line`` at ``wind_speed`` on the ``modes`` coupled modes
-    nearest the shedding frequency (module docstring).
+    nearest the shedding frequency (module docstring), or on the mode ``numbers`` given.
 
     ``damping_ratio`` overrides the line's (``None``: the line's ``self_damping.ratio``, else
     ``1e-3``, a starting value for the power-law fixed point).
     """
     u = line.wind_speed if wind_speed is None else float(wind_speed)
     absorbers = model_absorbers(line.dampers, line.span, line.mass, line.ei)
-    numbers = band_modes(line, u, modes)
+    numbers = band_modes(line, u, modes) if numbers is None else np.asarray(numbers)
     basis = multimode_basis(tension_parameter(line), absorbers, numbers)
     t0 = time_scale(line)
     f_s = shedding_frequency(line, u)

@@ -27,7 +27,9 @@ from vivgym.physics.multimode.lawson import MultiModeLawson
 from vivgym.physics.multimode.slowflow import slow_flow_model
 from vivgym.physics.multimode.steady import SteadyState, steady_state
 
-__all__ = ["BACKENDS", "LineResponse", "rom_response", "simulate_line", "slowflow_response"]
+__all__ = ["BACKENDS", "LineResponse", "rom_response", "rom_state", "settled_response",
+           "simulate_line",
+           "slowflow_response"]
 
 BACKENDS = ("slowflow", "rom")
 SEED = 0.01
@@ -111,14 +113,17 @@ def _seed(model: LineModel) -> tuple[NDArray, NDArray]:
     return np.zeros(K, dtype=complex), np.full(K, 0.5 * SEED * free, dtype=complex)
 
 
-def slowflow_response(model: LineModel, start: NDArray | None = None, *, follow: bool = False
-                      ) -> tuple[LineResponse, SteadyState]:
+def slowflow_response(model: LineModel, start: NDArray | None = None, *, follow: bool = False,
+                      decays: float = 200.0) -> tuple[LineResponse, SteadyState]:
     """The state the slow flow settles on from ``start`` (``(A, B)`` in its modal
     coordinates, complex ``2K``; default :data:`SEED`), or (``follow``) the relative
-    equilibrium Newton reaches from ``start`` if it is stable."""
-    flow = slow_flow_model(model.params, _model_omegas(model))
+    equilibrium Newton reaches from ``start`` if it is stable; at most ``decays`` decay
+    times of the band are integrated."""
+    flow = line_slow_flow(model)
     z0 = np.concatenate(_seed(model)) if start is None else np.asarray(start, dtype=complex)
-    state = steady_state(flow, z0, follow=follow and start is not None)
+    slowest = float(np.min(flow.decay_rates))
+    state = steady_state(flow, z0, follow=follow and start is not None,
+                         max_time=decays / slowest)
     cable = flow.cable @ state.a
     response = LineResponse(model=model, y=cable, b=state.b,
                             frequency_hz=model.to_hz(model.params.omega_s + state.nu),
@@ -126,6 +131,13 @@ def slowflow_response(model: LineModel, start: NDArray | None = None, *, follow:
                             y_max_m=float(2.0 * state.envelope(_grid(model) @ flow.cable)
                                           * model.line.diameter))
     return response, state
+
+
+def line_slow_flow(model: LineModel):
+    """The slow flow of a line model: the impedance form when the line has dampers (their
+    branches are heavily damped and may resonate in the band), else the modal form."""
+    form = "impedance" if model.params.n_absorbers else "modal"
+    return slow_flow_model(model.params, _model_omegas(model), form=form)
 
 
 def _model_omegas(model: LineModel) -> NDArray[np.float64]:
@@ -182,6 +194,24 @@ def rom_response(model: LineModel, start: NDArray | None = None, *, periods: flo
                         coherent=coherent, y_max_m=y_max * model.line.diameter), x[0]
 
 
+def rom_state(response: LineResponse) -> NDArray[np.float64]:
+    """The ROM state at the phase origin of a steady response: cable ``y = 2 Re A``,
+    ``ẏ = −2ω Im A`` (and the wake alike), each suspended mass on its harmonic response
+    ``V_p = κ_p Y_pᵀA/(κ_p − α2p ω²)``, ``κ_p = k_p + iωc_p``, at the response frequency."""
+    model = response.model
+    p = model.params
+    K, n = p.modes, p.n_absorbers
+    omega = 2.0 * math.pi * model.time_unit * response.frequency_hz
+    x = np.zeros(4 * K + 2 * n)
+    x[0:2 * K:2], x[1:2 * K:2] = 2.0 * response.y.real, -2.0 * omega * response.y.imag
+    x[2 * K:4 * K:2] = 2.0 * response.b.real
+    x[2 * K + 1:4 * K:2] = -2.0 * omega * response.b.imag
+    kappa = p.k + 1j * omega * p.c
+    v = kappa * (p.y_absorbers @ response.y) / (kappa - p.alpha2 * omega**2)
+    x[4 * K::2], x[4 * K + 1::2] = 2.0 * v.real, -2.0 * omega * v.imag
+    return x
+
+
 def _crossing_frequency(s: NDArray, h: float) -> float:
     """Mean angular frequency of a sampled signal from its upward zero crossings (linear
     interpolation)."""
@@ -199,28 +229,44 @@ def _complex_amplitudes(y: NDArray, t: NDArray, omega: float) -> NDArray[np.comp
     return 0.5 * (coef[0] + 1j * coef[1])
 
 
-def simulate_line(line: Line, wind_speed: float | None = None, modes: int = 7,
-                  backend: str = "slowflow") -> dict[str, Any]:
-    """``vivgym line simulate``: the steady vibration of ``line`` at ``wind_speed`` on
-    ``modes`` modes around lock-in, by ``backend`` (module docstring).
+def settled_response(line: Line, wind_speed: float | None = None, modes: int = 7,
+                     start: NDArray | None = None, *, follow: bool = False,
+                     damping_ratio: float | None = None, decays: float = 200.0
+                     ) -> tuple[LineResponse, SteadyState]:
+    """The slow flow's steady vibration with the power law's damping ratio at its own
+    amplitude (fixed point to 0.5 %; the line's ``self_damping.ratio`` when it has one).
 
-    Without ``self_damping.ratio`` the damping ratio is the power law's at the slow flow's
-    amplitude (fixed point to 0.5 %); the ROM then runs with that ratio.
+    ``start`` and ``follow`` as :func:`slowflow_response`; ``damping_ratio`` is the first
+    guess of the fixed point (default ``1e-3``); ``decays`` bounds each settling.
     """
-    if backend not in BACKENDS:
-        raise ValueError(f"backend: must be one of {', '.join(BACKENDS)}, got {backend!r}")
-    model = line_model(line, wind_speed, modes)
-    response, state = slowflow_response(model)
+    model = line_model(line, wind_speed, modes, damping_ratio=damping_ratio)
+    response, state = slowflow_response(model, start, follow=follow, decays=decays)
     if line.damping_ratio is None:
         for _ in range(30):
             zeta = equivalent_damping_ratio(line, max(response.y_max_m, 1e-6 * line.diameter),
                                             response.frequency_hz)
+            if abs(zeta - model.damping_ratio) <= 1e-3 * zeta:
+                break
             model = line_model(line, wind_speed, modes, damping_ratio=zeta)
             previous = response.y_max_m
             response, state = slowflow_response(model, np.concatenate([state.a, state.b]),
-                                                follow=True)
+                                                follow=True, decays=decays)
             if abs(response.y_max_m - previous) <= 5e-3 * max(previous, 1e-30):
                 break
+    return response, state
+
+
+def simulate_line(line: Line, wind_speed: float | None = None, modes: int = 7,
+                  backend: str = "slowflow") -> dict[str, Any]:
+    """``vivgym line simulate``: the steady vibration of ``line`` at ``wind_speed`` on
+    ``modes`` modes around lock-in, by ``backend``, from the seed (module docstring).
+
+    Without ``self_damping.ratio`` the damping ratio is the power law's at the slow flow's
+    amplitude (:func:`settled_response`); the ROM then runs with that ratio.
+    """
+    if backend not in BACKENDS:
+        raise ValueError(f"backend: must be one of {', '.join(BACKENDS)}, got {backend!r}")
+    response, _ = settled_response(line, wind_speed, modes)
     if backend == "rom":
-        response, _ = rom_response(model)
+        response, _ = rom_response(response.model)
     return response.summary()

@@ -1,8 +1,11 @@
 """Amplitude, lock-in mode and bending stress of a span against wind speed.
 
-For each wind speed: the lock-in mode (:func:`vivgym.lines.modes.lock_in`) and the
-energy-balance amplitude, bending amplitude and stress (:mod:`vivgym.lines.energy_balance`).
-The multi-mode slow flow and ROM join this sweep when they are built.
+For each wind speed: the lock-in mode (:func:`vivgym.lines.modes.lock_in`), the
+energy-balance amplitude, bending amplitude and stress (:mod:`vivgym.lines.energy_balance`),
+and the multi-mode slow flow swept up and down the wind range, each point started from the
+previous one (:mod:`vivgym.lines.continuation`: the two sweeps part where the response is
+hysteretic). Optionally the ROM at each point of the rising sweep, started from the slow
+flow's state there.
 """
 
 from __future__ import annotations
@@ -13,15 +16,32 @@ from typing import Any
 import numpy as np
 
 from vivgym.lines.config import Line
+from vivgym.lines.continuation import slowflow_sweep, sweep_rows
 from vivgym.lines.energy_balance import energy_balance
 from vivgym.lines.modes import lock_in
+from vivgym.lines.simulate import LineResponse, rom_response, rom_state
 
 __all__ = ["plot_sweeps", "wind_sweep"]
 
 
-def wind_sweep(line: Line, wind_min: float, wind_max: float, points: int = 25
-               ) -> dict[str, Any]:
-    """The sweep over ``points`` wind speeds in ``[wind_min, wind_max]`` [m/s]."""
+def _rom_rows(responses: list[LineResponse], decays: float) -> dict[str, list[Any]]:
+    rows: dict[str, list[Any]] = {}
+    for r in responses:
+        p = r.model.params
+        decay = float(np.min(np.diag(p.damping) / np.diag(p.mass))) * 0.5
+        periods = decays / decay / (2.0 * np.pi / p.omega_s)
+        rom, _ = rom_response(r.model, rom_state(r), periods=periods)
+        for key, value in rom.summary().items():
+            if key not in ("modes", "modal_antinode_m"):
+                rows.setdefault(key, []).append(value)
+    return rows
+
+
+def wind_sweep(line: Line, wind_min: float, wind_max: float, points: int = 25, *,
+               modes: int = 7, models: bool = True, rom: bool = False) -> dict[str, Any]:
+    """The sweep over ``points`` wind speeds in ``[wind_min, wind_max]`` [m/s]: energy
+    balance, and (``models``) the slow flow on ``modes`` modes rising and falling, and
+    (``rom``) the ROM from the rising sweep's states."""
     if not 0.0 < wind_min <= wind_max:
         raise ValueError(f"wind: need 0 < wind_min <= wind_max, got {wind_min}, {wind_max}")
     winds = np.linspace(wind_min, wind_max, points)
@@ -37,30 +57,50 @@ def wind_sweep(line: Line, wind_min: float, wind_max: float, points: int = 25
         rows["y_max_over_d"].append(ebm["y_max_m"] / line.diameter)
         rows["yb_m"].append(ebm["yb_m"])
         rows["stress_pa"].append(ebm["stress_pa"])
-    return {"wind_speed": winds.tolist(), "energy_balance": rows,
-            "models": "slow flow and ROM of real lines: not built yet"}
+    out: dict[str, Any] = {"wind_speed": winds.tolist(), "energy_balance": rows}
+    if models:
+        up = slowflow_sweep(line, winds, modes)
+        down = slowflow_sweep(line, winds[::-1], modes)[::-1]
+        out["slowflow_rising"] = sweep_rows(up)
+        out["slowflow_falling"] = sweep_rows(down)
+        if rom:
+            out["rom"] = _rom_rows(up, decays=20.0)
+    return out
+
+
+_STYLES = {"energy_balance": ("energy balance", "-", "o"),
+           "slowflow_rising": ("slow flow, rising wind", "--", "^"),
+           "slowflow_falling": ("slow flow, falling wind", ":", "v"),
+           "rom": ("ROM", "", "s")}
 
 
 def plot_sweeps(path: Path, sweeps: dict[str, dict[str, Any]], diameter: float) -> Path:
-    """Amplitude (/D) and stress against wind speed, one curve per labelled sweep."""
+    """Amplitude (/D) and stress against wind speed: every method of every labelled sweep."""
     from vivgym.plotting import pyplot
 
     plt = pyplot()
-    fig, axes = plt.subplots(1, 2, figsize=(10, 3.8))
-    for label, sweep in sweeps.items():
-        u, rows = sweep["wind_speed"], sweep["energy_balance"]
-        axes[0].semilogy(u, rows["y_max_over_d"], "o-", ms=3, label=label)
-        if all(s is not None for s in rows["stress_pa"]):
-            axes[1].semilogy(u, np.array(rows["stress_pa"]) / 1e6, "o-", ms=3, label=label)
-    axes[0].set_ylabel("antinode amplitude y_max / D (energy balance)")
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    for c, (label, sweep) in enumerate(sweeps.items()):
+        u = sweep["wind_speed"]
+        for key, (name, line_style, marker) in _STYLES.items():
+            if key not in sweep:
+                continue
+            rows = sweep[key]
+            style = dict(color=colours[c % len(colours)], ls=line_style or "none",
+                         marker=marker, ms=3 if line_style else 5, mfc="none",
+                         label=f"{label}: {name}")
+            axes[0].semilogy(u, rows["y_max_over_d"], **style)
+            if all(s is not None for s in rows["stress_pa"]):
+                axes[1].semilogy(u, np.array(rows["stress_pa"]) / 1e6, **style)
+    axes[0].set_ylabel("antinode amplitude y_max / D")
     axes[1].set_ylabel("Poffenberger–Swart stress σ_a [MPa]")
     for ax in axes:
         ax.set_xlabel("wind speed U [m/s]")
         ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize=8)
-    fig.suptitle(f"energy balance (D = {1e3 * diameter:.2f} mm)", fontsize=10)
+    axes[0].legend(fontsize=7)
+    fig.suptitle(f"aeolian vibration against wind (D = {1e3 * diameter:.2f} mm)", fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return path
-

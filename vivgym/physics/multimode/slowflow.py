@@ -38,31 +38,36 @@ from numpy.typing import NDArray
 
 from vivgym.physics.multimode.equations import MultiModeParameters
 
-__all__ = ["SlowFlowModel", "coupled_modes", "slow_flow_model", "slow_rhs"]
+__all__ = ["SlowFlowModel", "absorber_dynamic_stiffness", "coupled_modes", "slow_flow_model",
+           "slow_rhs"]
 
 
 @dataclass(frozen=True)
 class SlowFlowModel:
-    """Coefficients of the multi-mode slow flow (module docstring), physical units.
+    """Coefficients of the multi-mode slow flow (module docstring), physical units, in the
+    form ``A' = −Λ A − i L B + i Γ N(A)``, ``B' = …`` of :func:`slow_rhs`.
 
     Attributes
     ----------
     omegas, modal_masses : ndarray, shape (K,)
-        ``ω_j``, ``m_j``.
+        ``ω_j``, ``m_j`` of the structural modes (for the impedance form: the basis
+        frequencies and the diagonal of ``M``).
     cable : ndarray, shape (K, K)
-        ``U``: column ``j`` is mode ``j``'s cable part in the basis coordinates.
-    absorbers : ndarray, shape (n, K)
-        ``φ_pj``.
+        ``U``: column ``j`` is mode ``j``'s cable part in the basis coordinates (identity
+        in the impedance form, whose amplitudes are the basis coordinates).
     omega_s, expansion : float
-        ``ω̄_s`` and ``Ω``.
-    detuning : ndarray, shape (K,)
-        ``Δ_j``.
-    decay, lift : ndarray, shape (K, K)
-        ``D̂_jk/(2m_j)`` and ``L̂_jk/(2Ω m_j)``.
+        ``ω̄_s`` and the expansion frequency ``Ω``.
+    linear : ndarray, shape (K, K), complex
+        ``Λ``: ``iΔ_j δ_jk + D̂_jk/(2m_j)`` (modal form), or
+        ``i(ω̄_s − Ω) + (2iΩM)⁻¹ Z(Ω)`` (impedance form).
+    lift : ndarray, shape (K, K)
+        ``L``: ``L̂_jk/(2Ω m_j)``, or ``(2ΩM)⁻¹ f_L B``.
+    gain : ndarray, shape (K, K)
+        ``Γ``: ``δ_jk/(2Ω m_j)``, or ``(2ΩM)⁻¹``.
     stretch : ndarray, shape (K, K)
-        ``Ŝ``; ``stretch_gain`` (K,) is ``(λ/2)/(2Ω m_j)``.
+        ``Ŝ``; ``half_lambda`` is ``λ/2``.
     relative : ndarray, shape (n, K)
-        ``ρ_pj``; ``cubic_gain`` (n,) is ``3γ_p``.
+        ``ρ_pj``; ``cubic_gain`` (n,) is ``3γ_p`` (modal form only).
     wake_gain, cl0_sq, wake_phase : float
         ``ω̄_s G/2``, ``C_L0²``, ``w`` (all 0 without wake).
     wake_tensor : ndarray, shape (K, K, K, K)
@@ -71,19 +76,20 @@ class SlowFlowModel:
         ``(F̄/2) Ω u_k + (iA/(2ω̄_s)) Ω² u_k`` as columns ``k``.
     wake : bool
         Van der Pol wake on.
+    form : str
+        ``"modal"`` or ``"impedance"`` (:func:`slow_flow_model`).
     """
 
     omegas: NDArray[np.float64]
     modal_masses: NDArray[np.float64]
     cable: NDArray[np.float64]
-    absorbers: NDArray[np.float64]
     omega_s: float
     expansion: float
-    detuning: NDArray[np.float64]
-    decay: NDArray[np.float64]
+    linear: NDArray[np.complex128]
     lift: NDArray[np.float64]
+    gain: NDArray[np.float64]
     stretch: NDArray[np.float64]
-    stretch_gain: NDArray[np.float64]
+    half_lambda: float
     relative: NDArray[np.float64]
     cubic_gain: NDArray[np.float64]
     wake_gain: float
@@ -92,21 +98,50 @@ class SlowFlowModel:
     wake_tensor: NDArray[np.float64]
     feedback: NDArray[np.complex128]
     wake: bool
+    form: str = "modal"
 
     @property
     def modes(self) -> int:
         """``K``."""
         return len(self.omegas)
 
+    @property
+    def decay_rates(self) -> NDArray[np.float64]:
+        """``Re Λ_jj``: each mode's linear decay rate."""
+        return np.diag(self.linear).real.copy()
+
+    @property
+    def detuning(self) -> NDArray[np.float64]:
+        """``Im Λ_jj``: each mode's detuning from ``ω̄_s`` (``Δ_j`` of the modal form)."""
+        return np.diag(self.linear).imag.copy()
+
     def arrays(self) -> tuple:
         """The arguments of :func:`slow_rhs` after the state."""
-        inv = 1.0 / (2.0 * self.expansion * self.modal_masses)
-        return (self.detuning, np.ascontiguousarray(self.decay),
-                np.ascontiguousarray(self.lift), np.ascontiguousarray(self.stretch),
-                self.stretch_gain, np.ascontiguousarray(self.relative),
-                self.cubic_gain * 1.0, inv,
-                np.array([self.wake_gain, self.cl0_sq, self.wake_phase]),
-                np.ascontiguousarray(self.wake_tensor), np.ascontiguousarray(self.feedback))
+        return (np.ascontiguousarray(self.linear, dtype=np.complex128),
+                np.ascontiguousarray(self.lift), np.ascontiguousarray(self.gain),
+                np.ascontiguousarray(self.stretch), np.ascontiguousarray(self.relative),
+                self.cubic_gain * 1.0,
+                np.array([self.wake_gain, self.cl0_sq, self.wake_phase, self.half_lambda]),
+                *self._sparse_wake(), np.ascontiguousarray(self.feedback))
+
+    def _sparse_wake(self) -> tuple[NDArray[np.int64], NDArray[np.float64]]:
+        """The wake tensor's entries ``(i, j ≤ k, m)`` above round-off (pairs ``j < k``
+        doubled): most vanish for modes near a sine (``W_ijkl`` is nonzero only where
+        ``i ± j ± k ± l = 0`` for sines)."""
+        K = self.modes
+        t = self.wake_tensor
+        cut = 1e-13 * max(float(np.max(np.abs(t))), 1e-300)
+        index, value = [], []
+        for i in range(K):
+            for j in range(K):
+                for k in range(j, K):
+                    for m in range(K):
+                        v = t[i, j, k, m] * (1.0 if j == k else 2.0)
+                        if abs(v) > cut:
+                            index.append((i, j, k, m))
+                            value.append(v)
+        return (np.array(index, dtype=np.int64).reshape(-1, 4),
+                np.array(value, dtype=float))
 
 
 def coupled_modes(params: MultiModeParameters, near: NDArray[np.float64]
@@ -143,73 +178,118 @@ def coupled_modes(params: MultiModeParameters, near: NDArray[np.float64]
     return omegas[picked], masses, modes[:K], modes[K:]
 
 
+def absorber_dynamic_stiffness(params: MultiModeParameters, omega: float
+                               ) -> NDArray[np.complex128]:
+    """``S_p(ω) = −κ_p α2p ω²/(κ_p − α2p ω²)``, ``κ_p = k_p + iωc_p``: the force each
+    suspended absorber applies per unit harmonic displacement of its attachment point."""
+    kappa = params.k + 1j * omega * params.c
+    return -kappa * params.alpha2 * omega ** 2 / (kappa - params.alpha2 * omega ** 2)
+
+
 def slow_flow_model(params: MultiModeParameters, near: NDArray[np.float64],
-                    expansion: float | None = None) -> SlowFlowModel:
-    """The slow flow of the ROM ``params`` about its structural modes nearest ``near`` (the
-    basis frequencies), expanded about ``expansion`` (``Ω``; default the mode frequency
-    nearest ``ω̄_s``, which for one mode is that mode's: the single-mode slow flow)."""
-    omegas, masses, U, phi = coupled_modes(params, np.asarray(near, dtype=float))
+                    expansion: float | None = None, form: str = "modal") -> SlowFlowModel:
+    """The slow flow of the ROM ``params``.
+
+    ``form="modal"`` (module docstring): about its undamped structural modes nearest
+    ``near`` (the basis frequencies), expanded about ``expansion`` (``Ω``; default the mode
+    frequency nearest ``ω̄_s``, which for one mode is that mode's: the single-mode slow
+    flow), absorber damping a perturbation of those modes.
+
+    ``form="impedance"``: on the cable's basis coordinates, expanded about ``Ω = ω̄_s``
+    (``expansion`` ignored), each absorber eliminated exactly by its complex dynamic
+    stiffness ``S_p(Ω) = −κ_p α2p Ω²/(κ_p − α2p Ω²)``, ``κ_p = k_p + iΩc_p``::
+
+        2iΩ M A' = −Z A − N(A) + f_L B B,    Z = K − Ω²M + iΩD + Σ_p S_p Y_p Y_pᵀ
+
+    right for heavily damped absorbers resonating in the band (the modal form is first order
+    in their damping); it needs linear absorbers (``γ_p = 0``).
+    """
     ws = params.omega_s
+    on = 1.0 if params.wake else 0.0
+    eps = params.G * params.C_L0 ** 2
+    wake_tensor = 4.0 * np.einsum("im,mjkl->ijkl", np.linalg.inv(params.overlap),
+                                  params.quartic) * on
+    if form == "impedance":
+        if np.any(params.gamma != 0.0):
+            raise ValueError("form: 'impedance' needs linear absorbers (gamma = 0)")
+        big = ws
+        K = params.modes
+        dyn = absorber_dynamic_stiffness(params, big)
+        Z = (params.stiffness - big ** 2 * params.mass + 1j * big * params.damping
+             + np.einsum("p,pi,pj->ij", dyn, params.y_absorbers, params.y_absorbers))
+        inv = np.linalg.inv(2.0 * big * params.mass)
+        return SlowFlowModel(
+            omegas=np.asarray(near, dtype=float), modal_masses=np.diag(params.mass).copy(),
+            cable=np.eye(K), omega_s=ws, expansion=big,
+            linear=-1j * inv @ Z, lift=inv @ params.lift, gain=inv,
+            stretch=params.slope.copy(), half_lambda=0.5 * params.lam,
+            relative=np.zeros((0, K)), cubic_gain=np.zeros(0),
+            wake_gain=0.5 * ws * params.G * on, cl0_sq=params.C_L0 ** 2 * on,
+            wake_phase=-ws * eps * eps / 16.0 * on, wake_tensor=wake_tensor,
+            feedback=(np.eye(K) * (0.5 * params.F * big)
+                      + 1j * np.eye(K) * (0.5 * params.A * big ** 2 / ws)) * on,
+            wake=params.wake, form=form)
+    if form != "modal":
+        raise ValueError(f"form: must be 'modal' or 'impedance', got {form!r}")
+    omegas, masses, U, phi = coupled_modes(params, np.asarray(near, dtype=float))
     big = float(omegas[np.argmin(np.abs(omegas - ws))]) if expansion is None else expansion
     rho = params.y_absorbers @ U - phi  # (n, K)
     damping = U.T @ params.damping @ U + np.einsum("p,pj,pk->jk", params.c, rho, rho)
     two_wm = 2.0 * big * masses
-    on = 1.0 if params.wake else 0.0
-    eps = params.G * params.C_L0 ** 2
-    wake_tensor = 4.0 * np.einsum("im,mjkl->ijkl", np.linalg.inv(params.overlap),
-                                  params.quartic)
+    detuning = ws - big - (omegas ** 2 - big ** 2) / (2.0 * big)
     feedback = (U * (0.5 * params.F * big) + 1j * U * (0.5 * params.A * big ** 2 / ws)) * on
     return SlowFlowModel(
-        omegas=omegas, modal_masses=masses, cable=U, absorbers=phi, omega_s=ws,
-        expansion=big, detuning=ws - big - (omegas ** 2 - big ** 2) / (2.0 * big),
-        decay=damping / (2.0 * masses[:, None]),
-        lift=(U.T @ params.lift) / two_wm[:, None],
-        stretch=U.T @ params.slope @ U, stretch_gain=0.5 * params.lam / two_wm,
+        omegas=omegas, modal_masses=masses, cable=U, omega_s=ws, expansion=big,
+        linear=1j * np.diag(detuning) + damping / (2.0 * masses[:, None]),
+        lift=(U.T @ params.lift) / two_wm[:, None], gain=np.diag(1.0 / two_wm),
+        stretch=U.T @ params.slope @ U, half_lambda=0.5 * params.lam,
         relative=rho, cubic_gain=3.0 * params.gamma,
         wake_gain=0.5 * ws * params.G * on, cl0_sq=params.C_L0 ** 2 * on,
-        wake_phase=-ws * eps * eps / 16.0 * on, wake_tensor=wake_tensor * on,
-        feedback=feedback, wake=params.wake)
+        wake_phase=-ws * eps * eps / 16.0 * on, wake_tensor=wake_tensor,
+        feedback=feedback, wake=params.wake, form=form)
 
 
 @numba.njit(cache=True)
-def slow_rhs(a: NDArray, b: NDArray, detuning: NDArray, decay: NDArray, lift: NDArray,
-             stretch: NDArray, stretch_gain: NDArray, relative: NDArray, cubic_gain: NDArray,
-             inv_2wm: NDArray, wake: NDArray, tensor: NDArray, feedback: NDArray,
-             da: NDArray, db: NDArray) -> None:
-    """``(A', B')`` of the slow flow (module docstring) into ``da``, ``db`` (complex, (K,))."""
+def slow_rhs(a: NDArray, b: NDArray, linear: NDArray, lift: NDArray, gain: NDArray,
+             stretch: NDArray, relative: NDArray, cubic_gain: NDArray, scalars: NDArray,
+             wake_index: NDArray, wake_value: NDArray, feedback: NDArray, da: NDArray,
+             db: NDArray) -> None:
+    """``(A', B')`` of the slow flow into ``da``, ``db`` (complex, (K,)):
+    ``A' = −ΛA − iLB + iΓN(A)``, ``B' = g(C_L0² B − T(B, B, B̄)) + iwB + Φ A``
+    (:class:`SlowFlowModel`; ``scalars = (g, C_L0², w, λ/2)``, the wake tensor ``T`` as
+    the sparse entries of :meth:`SlowFlowModel.arrays`)."""
     K = a.shape[0]
     sa = np.zeros(K, dtype=np.complex128)
     for i in range(K):
         for j in range(K):
             sa[i] += stretch[i, j] * a[j]
     quad = 0j
-    herm = 0j
+    herm = 0.0
     for i in range(K):
         quad += a[i] * sa[i]
-        herm += np.conj(a[i]) * sa[i]
+        herm += (np.conj(a[i]) * sa[i]).real
+    force = np.empty(K, dtype=np.complex128)
     for j in range(K):
-        nonlinear = stretch_gain[j] * (quad * np.conj(sa[j]) + 2.0 * herm.real * sa[j])
-        acc = -1j * detuning[j] * a[j]
-        for k in range(K):
-            acc -= decay[j, k] * a[k] + 1j * lift[j, k] * b[k]
-        da[j] = acc + 1j * nonlinear
+        force[j] = scalars[3] * (quad * np.conj(sa[j]) + 2.0 * herm * sa[j])
     for p in range(relative.shape[0]):
         r = 0j
         for k in range(K):
             r += relative[p, k] * a[k]
-        force = cubic_gain[p] * (r.real * r.real + r.imag * r.imag) * r
+        cubic = cubic_gain[p] * (r.real * r.real + r.imag * r.imag) * r
         for j in range(K):
-            da[j] += 1j * inv_2wm[j] * relative[p, j] * force
-    gain, cl0_sq, phase = wake[0], wake[1], wake[2]
+            force[j] += relative[p, j] * cubic
+    for j in range(K):
+        acc = 0j
+        for k in range(K):
+            acc += -linear[j, k] * a[k] - 1j * lift[j, k] * b[k] + 1j * gain[j, k] * force[k]
+        da[j] = acc
+    g, cl0_sq, phase = scalars[0], scalars[1], scalars[2]
+    sat = np.zeros(K, dtype=np.complex128)
+    for e in range(wake_value.shape[0]):
+        i, j, k, m = wake_index[e, 0], wake_index[e, 1], wake_index[e, 2], wake_index[e, 3]
+        sat[i] += wake_value[e] * b[j] * b[k] * np.conj(b[m])
     for i in range(K):
-        sat = 0j
-        for j in range(K):
-            for k in range(K):
-                bjk = b[j] * b[k]
-                for m in range(K):
-                    sat += tensor[i, j, k, m] * bjk * np.conj(b[m])
-        acc = gain * (cl0_sq * b[i] - sat) + 1j * phase * b[i]
+        acc = g * (cl0_sq * b[i] - sat[i]) + 1j * phase * b[i]
         for k in range(K):
             acc += feedback[i, k] * a[k]
         db[i] = acc
-

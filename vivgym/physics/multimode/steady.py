@@ -24,7 +24,7 @@ from numpy.typing import NDArray
 
 from vivgym.physics.multimode.slowflow import SlowFlowModel, slow_rhs
 
-__all__ = ["SteadyState", "relative_equilibrium", "settle", "steady_state"]
+__all__ = ["SteadyState", "relative_equilibrium", "settle", "single_mode_states", "steady_state"]
 
 _A = np.array([[0, 0, 0, 0, 0, 0],
                [1 / 5, 0, 0, 0, 0, 0],
@@ -43,7 +43,7 @@ def _flow(z: NDArray, args: tuple, out: NDArray) -> None:
     da = np.empty(K, dtype=np.complex128)
     db = np.empty(K, dtype=np.complex128)
     slow_rhs(z[:K], z[K:], args[0], args[1], args[2], args[3], args[4], args[5], args[6],
-             args[7], args[8], args[9], args[10], da, db)
+             args[7], args[8], args[9], da, db)
     out[:K] = da
     out[K:] = db
 
@@ -121,11 +121,13 @@ def _newton(u: NDArray, args: tuple, pivot: int, iterations: int, tol: float
             for i in range(n):
                 jac[i, j] = (r1[i] - r[i]) / step
         delta = np.linalg.solve(jac, -r)
-        for i in range(n):
-            u[i] += delta[i]
         big = 0.0
         for i in range(2 * d):
             big = max(big, abs(delta[i]))
+        damp = 1.0 if big <= 0.5 * scale else 0.5 * scale / big  # damped far from a root
+        for i in range(n):
+            u[i] += damp * delta[i]
+        big *= damp
         if big <= tol * scale:
             return u, True, jac
     return u, False, jac
@@ -181,6 +183,14 @@ def relative_equilibrium(model: SlowFlowModel, z: NDArray, nu: float | None = No
 
     Returns the root, its ``ν``, whether Newton converged, and whether the root is stable.
     """
+    root, nu, ok, stable, _ = _equilibrium(model, z, nu, iterations)
+    return root, nu, ok, stable
+
+
+def _equilibrium(model: SlowFlowModel, z: NDArray, nu: float | None, iterations: int
+                 ) -> tuple[NDArray, float, bool, bool, NDArray | None]:
+    """:func:`relative_equilibrium`, and the most unstable direction (complex ``2K``) of an
+    unstable root."""
     args = model.arrays()
     z = np.asarray(z, dtype=np.complex128)
     d = len(z)
@@ -191,14 +201,18 @@ def relative_equilibrium(model: SlowFlowModel, z: NDArray, nu: float | None = No
     try:
         u, ok, jac = _newton(u, args, pivot, iterations, 1e-12)
     except Exception:  # a singular Jacobian
-        return z, nu, False, False
+        return z, nu, False, False, None
     root = u[:d] + 1j * u[d:2 * d]
     if not ok or not np.all(np.isfinite(u)):
-        return root, float(u[-1]), False, False
-    ev = np.linalg.eigvals(jac[:2 * d, :2 * d])
-    ev = np.delete(ev, int(np.argmin(np.abs(ev))))  # the phase mode
-    stable = bool(np.all(ev.real < 1e-9 * max(1.0, float(np.max(np.abs(ev))))))
-    return root, float(u[-1]), True, stable
+        return root, float(u[-1]), False, False, None
+    ev, vectors = np.linalg.eig(jac[:2 * d, :2 * d])
+    keep = np.ones(len(ev), dtype=bool)
+    keep[int(np.argmin(np.abs(ev)))] = False  # the phase mode
+    worst = int(np.argmax(np.where(keep, ev.real, -np.inf)))
+    stable = bool(ev[worst].real < 1e-9 * max(1.0, float(np.max(np.abs(ev)))))
+    v = vectors[:, worst]
+    direction = (v[:d] + 1j * v[d:]).real if np.isrealobj(v) else v[:d].real + 1j * v[d:].real
+    return root, float(u[-1]), True, stable, direction
 
 
 def settle(model: SlowFlowModel, z: NDArray, duration: float, h: float | None = None
@@ -210,7 +224,7 @@ def settle(model: SlowFlowModel, z: NDArray, duration: float, h: float | None = 
 
 
 def steady_state(model: SlowFlowModel, z0: NDArray, *, follow: bool = False,
-                 max_time: float | None = None, tol: float = 1e-3) -> SteadyState:
+                 max_time: float | None = None, tol: float = 5e-3) -> SteadyState:
     """The state the slow flow settles on from ``z0 = (A, B)``.
 
     Parameters
@@ -229,27 +243,63 @@ def steady_state(model: SlowFlowModel, z0: NDArray, *, follow: bool = False,
     """
     K = model.modes
     args = model.arrays()
-    decay = float(np.min(np.diag(model.decay).real))
+    decay = float(np.min(model.decay_rates))
     max_time = 200.0 / decay if max_time is None else float(max_time)
     z = np.asarray(z0, dtype=np.complex128)
     if follow:
         root, nu, ok, stable = relative_equilibrium(model, z)
         if ok and stable:
             return SteadyState(root[:K], root[K:], nu, True, True, 0.0)
+    else:
+        found = single_mode_states(model)
+        if len(found) == 1:
+            root, nu = found[0]
+            return SteadyState(root[:K], root[K:], nu, True, True, 0.0)
     t, h = 0.0, None
     window = 2.0 / decay
     previous = np.abs(z)
-    tries = 0
     while t < max_time:
         z, h = settle(model, z, window, h)
         t += window
-        if tries < 3:  # a relative equilibrium near the trajectory?
-            tries += 1
-            root, nu, ok, stable = relative_equilibrium(model, z)
-            if ok and stable and np.linalg.norm(np.abs(root) - np.abs(z)) < 0.1 * np.linalg.norm(z):
-                return SteadyState(root[:K], root[K:], nu, True, True, t)
+        root, nu, ok, stable = relative_equilibrium(model, z)
+        if ok and stable and np.linalg.norm(np.abs(root) - np.abs(z)) < 0.1 * np.linalg.norm(z):
+            return SteadyState(root[:K], root[K:], nu, True, True, t)
         amplitudes = np.abs(z)
         if np.linalg.norm(amplitudes - previous) <= tol * np.linalg.norm(amplitudes):
             return SteadyState(z[:K], z[K:], _rate(z, args), True, False, t)
         previous = amplitudes
     return SteadyState(z[:K], z[K:], _rate(z, args), False, False, t)
+
+
+def single_mode_states(model: SlowFlowModel) -> list[tuple[NDArray, float]]:
+    """The stable relative equilibria that grow out of each mode alone: Newton from the
+    wake's free limit cycle in mode ``j`` and the cable's linear response to it, one start
+    per mode (distinct roots with a non-zero cable kept)."""
+    K = model.modes
+    free = 0.5 * np.sqrt(model.cl0_sq / max(model.wake_tensor[0, 0, 0, 0] / 4.0, 1e-300))
+    out: list[tuple[NDArray, float]] = []
+    for j in range(K):
+        for shift in (1.0, 0.5, 0.0):
+            nu = -shift * model.detuning[j]  # locked at the mode, halfway, at the wind
+            z = np.zeros(2 * K, dtype=np.complex128)
+            z[K + j] = free
+            z[j] = -1j * model.lift[j, j] * free / (1j * nu + model.linear[j, j])
+            root, nu, ok, stable, direction = _equilibrium(model, z, nu, 30)
+            if ok and not stable and direction is not None and np.max(np.abs(root[:K])) > 0:
+                # mode j alone is an invariant, unstable state: the wake spreads over its
+                # neighbours; follow the unstable direction both ways
+                for sign in (1.0, -1.0):
+                    step = direction / np.linalg.norm(direction) * 0.3 * np.linalg.norm(root)
+                    cand, nu2, ok2, stable2, _ = _equilibrium(model, root + sign * step,
+                                                              None, 40)
+                    if ok2 and stable2:
+                        root, nu, ok, stable = cand, nu2, ok2, stable2
+                        break
+            if ok and stable and np.max(np.abs(root[:K])) > 1e-9 * free:
+                break
+        else:
+            continue
+        if all(np.linalg.norm(np.abs(root) - np.abs(r)) > 1e-6 * np.linalg.norm(root)
+               for r, _ in out):
+            out.append((root, nu))
+    return out

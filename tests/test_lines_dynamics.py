@@ -1,0 +1,139 @@
+"""The dynamic models of a real line: Griffin's curve, the slow flow against the ROM on both
+sides of a hysteresis, lock-in from rest, dampers, sweeps."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+
+import numpy as np
+import pytest
+
+from vivgym.cli.main import main
+from vivgym.lines import load_line, lock_in
+from vivgym.lines.continuation import carry_over, slowflow_sweep
+from vivgym.lines.griffin import griffin_amplitude, mass_damping_unit, peak_amplitude
+from vivgym.lines.model import line_model
+from vivgym.lines.simulate import _model_omegas, _seed, rom_response, rom_state, simulate_line
+from vivgym.physics.multimode.slowflow import slow_flow_model
+from vivgym.physics.multimode.steady import _flow, relative_equilibrium, steady_state
+
+
+@pytest.fixture(scope="module")
+def drake():
+    return load_line("drake_300m")
+
+
+def test_mass_damping_unit_of_drake(drake) -> None:
+    # μ_r = ρD²/(8π²St²m): S_G = 1 is a damping ratio of 1.85e-4 on Drake
+    assert mass_damping_unit(drake) == pytest.approx(1.854e-4, rel=1e-3)
+    assert griffin_amplitude(0.0) == pytest.approx(1.29 * 2 / np.sqrt(3))
+
+
+@pytest.mark.parametrize("s_g", [0.3, 3.0])
+def test_lock_in_peak_within_a_factor_two_of_griffin(drake, s_g: float) -> None:
+    ratio = peak_amplitude(drake, s_g) / griffin_amplitude(s_g)
+    assert 0.5 <= ratio <= 2.0
+
+
+@pytest.mark.slow
+def test_lock_in_peak_follows_griffin_over_two_decades(drake) -> None:
+    s_g = np.logspace(np.log10(0.003), np.log10(0.3), 5)
+    ratio = np.array([peak_amplitude(drake, s) for s in s_g]) / griffin_amplitude(s_g)
+    assert np.all((ratio >= 0.5) & (ratio <= 2.0)), ratio
+    # and the model falls with S_G, as the curve does
+    assert np.all(np.diff(ratio * griffin_amplitude(s_g)) < 0.0)
+
+
+def test_relative_equilibrium_solves_the_flow(drake) -> None:
+    model = line_model(drake, 5.0, 3, damping_ratio=6e-4)
+    flow = slow_flow_model(model.params, _model_omegas(model))
+    state = steady_state(flow, np.concatenate(_seed(model)))
+    assert state.steady and state.coherent
+    root, nu, ok, stable = relative_equilibrium(flow, np.concatenate([state.a, state.b]))
+    assert ok and stable
+    f = np.empty_like(root)
+    _flow(root, flow.arrays(), f)
+    assert np.max(np.abs(f - 1j * nu * root)) <= 1e-10 * np.max(np.abs(root))
+
+
+def test_carry_over_keeps_shared_modes() -> None:
+    state = np.array([1, 2, 3, 4, 5, 6], dtype=complex)  # A on modes 10, 11, 12; then B
+    out = carry_over(state, np.array([10, 11, 12]), np.array([11, 12, 13]))
+    assert out.tolist() == [2, 3, 0, 5, 6, 0]
+
+
+def _fixed(line, ratio: float):
+    return dataclasses.replace(line, damping_ratio=ratio)
+
+
+@pytest.mark.slow
+def test_slow_flow_agrees_with_the_rom_on_both_sides_of_the_hysteresis(drake) -> None:
+    line = _fixed(drake, 1.1e-3)
+    rising = slowflow_sweep(line, [6.25, 6.5, 6.75], 5)[-1]
+    falling = slowflow_sweep(line, [7.0, 6.875, 6.75], 5)[-1]
+    assert rising.steady and falling.steady
+    assert rising.dominant_mode != falling.dominant_mode  # two branches at one wind
+    # the wind sheds between the two modes: the rising wind keeps the lower one, the falling
+    # wind the upper one
+    f_s = lock_in(line, 6.75)["shedding_hz"]
+    numbers = list(rising.model.basis.modes)
+    f = rising.model.frequencies_hz
+    low, high = rising.dominant_mode, falling.dominant_mode
+    assert high == low + 1
+    assert f[numbers.index(low)] < f_s < f[numbers.index(high)]
+    for branch in (rising, falling):
+        rom, _ = rom_response(branch.model, rom_state(branch))
+        assert rom.steady
+        assert rom.dominant_mode == branch.dominant_mode
+        assert rom.y_max_m == pytest.approx(branch.y_max_m, rel=0.03)
+        assert rom.frequency_hz == pytest.approx(branch.frequency_hz, rel=1e-4)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("wind", [1.0, 2.0, 3.0, 4.0, 5.0, 6.0,
+                                  pytest.param(7.0, marks=pytest.mark.xfail(
+                                      strict=True, reason="mode 225 wins, lock-in names 227 "
+                                      "(the model's peak lies at f_n/f_s ≈ 0.99)"))])
+def test_simulate_locks_in_the_lockin_mode_from_rest(drake, wind: float) -> None:
+    out = simulate_line(drake, wind, 7)
+    assert abs(out["dominant_mode"] - lock_in(drake, wind)["mode"]) <= 1
+    assert 0.03 <= out["y_max_over_d"] <= 1.0
+
+
+def test_a_catalog_damper_lowers_the_amplitude(drake) -> None:
+    damped = load_line("drake_300m_damper")
+    bare = simulate_line(drake, 5.0, 3)
+    with_damper = simulate_line(damped, 5.0, 3)
+    assert with_damper["y_max_m"] < 0.9 * bare["y_max_m"]
+
+
+def test_cli_sweep_json_has_every_method(capsys: pytest.CaptureFixture[str]) -> None:
+    main(["line", "sweep", "drake_300m", "--wind-min", "5", "--wind-max", "5.5", "--points",
+          "2", "--modes", "3", "--rom", "--json"])
+    out = json.loads(capsys.readouterr().out)
+    for key in ("energy_balance", "slowflow_rising", "slowflow_falling", "rom"):
+        assert len(out[key]["y_max_over_d"]) == 2, key
+    # the three dynamic answers agree where the response is steady and single-frequency
+    assert out["rom"]["y_max_over_d"][0] == pytest.approx(
+        out["slowflow_rising"]["y_max_over_d"][0], rel=0.03)
+    assert out["slowflow_rising"]["y_max_over_d"][0] == pytest.approx(
+        out["energy_balance"]["y_max_over_d"][0], rel=0.25)
+
+
+@pytest.mark.parametrize("frequency", [5.0, 9.0, 21.3, 28.0, 40.0])
+def test_model_absorbers_have_the_dampers_dynamic_stiffness(frequency: float) -> None:
+    """The model's branches and clamp, back in SI, give the damper's dynamic stiffness of
+    :mod:`vivgym.lines.dampers` (two implementations: model units and SI)."""
+    from vivgym.lines.dampers import dynamic_stiffness
+    from vivgym.lines.modes import time_scale
+    from vivgym.physics.multimode.slowflow import absorber_dynamic_stiffness
+
+    line = load_line("drake_300m_damper")
+    model = line_model(line, 3.0, 3)
+    p = model.params
+    omega = 2 * np.pi * frequency * model.time_unit  # in the model's time unit
+    unit = line.ei / line.span**3 * (time_scale(line) / model.time_unit) ** 2
+    clamp = -line.dampers[0].clamp_mass * (2 * np.pi * frequency) ** 2
+    total = np.sum(absorber_dynamic_stiffness(p, omega)) * unit + clamp
+    assert total == pytest.approx(dynamic_stiffness(line.dampers[0], frequency), rel=1e-10)

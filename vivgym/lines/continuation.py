@@ -1,0 +1,76 @@
+"""Wind sweeps of the multi-mode slow flow: each steady state handed on to the next wind.
+
+A slowly rising (or falling) wind keeps the conductor on the branch it is on for as long as
+that branch exists and is stable: at each wind speed the previous state, carried over mode by
+mode (a mode new to the band starts at rest), is polished by Newton
+(:func:`vivgym.physics.multimode.steady.relative_equilibrium`); where the branch has ended,
+the flow is integrated from it to the state it jumps to. Sweeping up and down therefore traces
+both sides of the hysteresis. The first point starts from the seed of
+:mod:`vivgym.lines.simulate`.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from vivgym.lines.config import Line
+from vivgym.lines.simulate import LineResponse, settled_response
+
+__all__ = ["carry_over", "slowflow_sweep", "sweep_rows"]
+
+
+def carry_over(state: NDArray, modes_from: NDArray, modes_to: NDArray) -> NDArray:
+    """A slow-flow state ``(A, B)`` (complex ``2K``) on modes ``modes_from`` mapped onto the
+    modes ``modes_to``: shared modes keep their amplitudes, new ones start at zero."""
+    K_from, K_to = len(modes_from), len(modes_to)
+    out = np.zeros(2 * K_to, dtype=np.complex128)
+    index = {int(m): i for i, m in enumerate(modes_from)}
+    for j, m in enumerate(modes_to):
+        i = index.get(int(m))
+        if i is not None:
+            out[j] = state[i]
+            out[K_to + j] = state[K_from + i]
+    return out
+
+
+def slowflow_sweep(line: Line, winds: NDArray, modes: int = 7, decays: float = 20.0
+                   ) -> list[LineResponse]:
+    """Steady responses along ``winds`` (in the given order: ascending for a rising wind),
+    each started from the previous one (module docstring); where no stable branch is found,
+    at most ``decays`` decay times are integrated (the state reported as not steady)."""
+    out: list[LineResponse] = []
+    state = None
+    previous_modes = None
+    zeta = None
+    for u in np.asarray(winds, dtype=float):
+        if state is None:
+            response, steady = settled_response(line, float(u), modes, decays=decays)
+        else:
+            from vivgym.lines.model import band_modes
+
+            new_modes = band_modes(line, float(u), modes)
+            start = carry_over(state, previous_modes, new_modes)
+            if not np.any(np.abs(start[modes:]) > 0.0):
+                start = None  # the band moved on entirely: from the seed
+            response, steady = settled_response(line, float(u), modes, start,
+                                                follow=start is not None, damping_ratio=zeta,
+                                                decays=decays)
+        state = np.concatenate([steady.a, steady.b])
+        previous_modes = response.model.basis.modes
+        zeta = response.model.damping_ratio
+        out.append(response)
+    return out
+
+
+def sweep_rows(responses: list[LineResponse]) -> dict[str, list[Any]]:
+    """Columns of a sweep's summaries (``vivgym line sweep --json``)."""
+    rows: dict[str, list[Any]] = {}
+    for r in responses:
+        for key, value in r.summary().items():
+            if key in ("modes", "modal_antinode_m"):
+                continue
+            rows.setdefault(key, []).append(value)
+    return rows
