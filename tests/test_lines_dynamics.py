@@ -137,3 +137,24 @@ def test_model_absorbers_have_the_dampers_dynamic_stiffness(frequency: float) ->
     clamp = -line.dampers[0].clamp_mass * (2 * np.pi * frequency) ** 2
     total = np.sum(absorber_dynamic_stiffness(p, omega)) * unit + clamp
     assert total == pytest.approx(dynamic_stiffness(line.dampers[0], frequency), rel=1e-10)
+
+
+def test_a_resonating_damper_pins_the_conductor() -> None:
+    """At 4 m/s the damper's 28 Hz branch resonates with the shedding: its dynamic stiffness
+    exceeds the conductor's wave impedance ω sqrt(Hm), and the clamp moves far less than the
+    undisturbed standing wave y |sin k x_d| the energy balance assumes."""
+    from vivgym.lines.dampers import dynamic_stiffness
+    from vivgym.lines.simulate import settled_response
+
+    line = load_line("drake_300m_damper")
+    response, _ = settled_response(line, 4.0, 3)
+    damper = line.dampers[0]
+    f = response.frequency_hz
+    omega = 2 * np.pi * f
+    assert abs(dynamic_stiffness(damper, f)) > 2 * omega * np.sqrt(line.tension * line.mass)
+    xi = np.array([damper.position / line.span])
+    clamp = 2 * abs(sum(shape(xi)[0] * a for shape, a in
+                        zip(response.model.basis.shapes, response.y, strict=True))) * line.diameter
+    k = omega * np.sqrt(line.mass / line.tension)
+    wave = response.y_max_m * abs(np.sin(k * damper.position))
+    assert clamp < 0.2 * wave
