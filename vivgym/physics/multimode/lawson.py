@@ -1,9 +1,9 @@
 """Batched fourth-order Lawson integrator of the multi-mode ROM.
 
-The scheme of :mod:`vivgym.physics.rom.lawson` (the linear part propagated exactly by
-``E = exp(L h/2)``, the cubic terms by classical RK4) applied to the multi-mode equations of
-:mod:`vivgym.physics.multimode.equations`; its matrix–vector products, chunking and matrix
-exponential are the single-mode integrator's own. The step is a fraction of the period of
+The step of :mod:`vivgym.physics.rom.lawson` (:func:`~vivgym.physics.rom.lawson.lawson_step`:
+the linear part propagated exactly by ``E = exp(L h/2)``, the cubic terms by classical RK4)
+with the multi-mode cubic terms of :mod:`vivgym.physics.multimode.equations`; chunking and
+matrix exponential are the single-mode integrator's own. The step is a fraction of the period of
 ``ω̄_s``: every mode of the basis lies near it (they are chosen around lock-in).
 """
 
@@ -26,44 +26,17 @@ from vivgym.physics.rom.lawson import (
     _FAST,
     DEFAULT_STEPS_PER_PERIOD,
     _chunk,
-    _matvec,
     _unchunk,
-    _velocity_matvec,
+    lawson_step,
 )
 
 __all__ = ["MultiModeLawson"]
 
 
-@numba.njit(cache=True, inline="always", fastmath=_FAST)
-def _step(x: NDArray, p: NDArray, e: NDArray, h: NDArray, w: NDArray, width: int, K: int,
-          n: int) -> None:
-    """One Lawson-RK4 step of the columns of ``x`` in place (stages as in
-    :mod:`vivgym.physics.rom.lawson`)."""
-    d = 4 * K + 2 * n
-    a1, ex, ea1, xs, a2, a3, a4, tmp = w[0], w[1], w[2], w[3], w[4], w[5], w[6], w[7]
-    cubic_terms(x, p, a1, width, K, n)
-    _matvec(e, x, ex, width, d)
-    _velocity_matvec(e, a1, ea1, width, d)
-    for i in range(d):
-        for b in range(width):
-            xs[i, b] = ex[i, b] + h[1, b] * ea1[i, b]
-    cubic_terms(xs, p, a2, width, K, n)
-    for i in range(d):
-        for b in range(width):
-            xs[i, b] = ex[i, b] + h[1, b] * a2[i, b]
-    cubic_terms(xs, p, a3, width, K, n)
-    for i in range(d):
-        for b in range(width):
-            tmp[i, b] = ex[i, b] + h[0, b] * a3[i, b]
-    _matvec(e, tmp, xs, width, d)
-    cubic_terms(xs, p, a4, width, K, n)
-    for i in range(d):
-        for b in range(width):
-            tmp[i, b] = ex[i, b] + h[2, b] * (ea1[i, b] + h[3, b] * (a2[i, b] + a3[i, b]))
-    _matvec(e, tmp, xs, width, d)
-    for i in range(d):
-        for b in range(width):
-            x[i, b] = xs[i, b] + h[2, b] * a4[i, b]
+@numba.njit(cache=True, inline="always")
+def _cubic(x: NDArray, p: NDArray, out: NDArray, width: int, dims: tuple) -> None:
+    """:func:`cubic_terms` in the form :func:`lawson_step` calls (``dims = (K, n)``)."""
+    cubic_terms(x, p, out, width, dims[0], dims[1])
 
 
 def _make_kernel(width: int, K: int, n: int):
@@ -80,7 +53,7 @@ def _make_kernel(width: int, K: int, n: int):
             k = 0
             countdown = stride
             for _ in range(n_steps):
-                _step(xc, p[c], e[c], h[c], w, width, K, n)
+                lawson_step(xc, p[c], e[c], h[c], w, width, d, _cubic, (K, n))
                 countdown -= 1
                 if countdown == 0:
                     records[c, k] = xc

@@ -83,32 +83,33 @@ def _velocity_matvec(m: NDArray, x: NDArray, out: NDArray, width: int, d: int) -
 
 
 @numba.njit(cache=True, inline="always", fastmath=_FAST)
-def _lawson_step(x: NDArray, p: NDArray, e: NDArray, h: NDArray, w: NDArray,
-                 width: int, n: int) -> None:
+def lawson_step(x: NDArray, p: NDArray, e: NDArray, h: NDArray, w: NDArray, width: int,
+                d: int, cubic, dims: tuple) -> None:
     """Advance the columns of ``x`` (shape (d, C)) by one Lawson-RK4 step in place.
 
     ``p`` (P, C) parameters, ``e`` (d, d, C) propagators ``exp(L h/2)``, ``h`` (4, C) step
     coefficients ``h, h/2, h/6, 2`` (arrays, so that float32 columns stay float32), ``w``
-    (8, d, C) scratch.
+    (8, d, C) scratch; ``cubic(x, p, out, width, dims)`` writes the model's cubic terms
+    (this module's single-mode ROM, or :mod:`vivgym.physics.multimode`'s), ``dims`` its
+    sizes. Callers pass compile-time constants for ``width``, ``d`` and ``dims``.
     """
-    d = 4 + 2 * n
     a1, ex, ea1, xs, a2, a3, a4, tmp = w[0], w[1], w[2], w[3], w[4], w[5], w[6], w[7]
-    cubic_terms(x, p, a1, width, n)
+    cubic(x, p, a1, width, dims)
     _matvec(e, x, ex, width, d)
     _velocity_matvec(e, a1, ea1, width, d)
     for i in range(d):
         for b in range(width):
             xs[i, b] = ex[i, b] + h[1, b] * ea1[i, b]
-    cubic_terms(xs, p, a2, width, n)
+    cubic(xs, p, a2, width, dims)
     for i in range(d):
         for b in range(width):
             xs[i, b] = ex[i, b] + h[1, b] * a2[i, b]
-    cubic_terms(xs, p, a3, width, n)
+    cubic(xs, p, a3, width, dims)
     for i in range(d):
         for b in range(width):
             tmp[i, b] = ex[i, b] + h[0, b] * a3[i, b]
     _matvec(e, tmp, xs, width, d)
-    cubic_terms(xs, p, a4, width, n)
+    cubic(xs, p, a4, width, dims)
     for i in range(d):
         for b in range(width):
             tmp[i, b] = ex[i, b] + h[2, b] * (ea1[i, b] + h[3, b] * (a2[i, b] + a3[i, b]))
@@ -116,6 +117,12 @@ def _lawson_step(x: NDArray, p: NDArray, e: NDArray, h: NDArray, w: NDArray,
     for i in range(d):
         for b in range(width):
             x[i, b] = xs[i, b] + h[2, b] * a4[i, b]
+
+
+@numba.njit(cache=True, inline="always")
+def _cubic(x: NDArray, p: NDArray, out: NDArray, width: int, dims: tuple) -> None:
+    """:func:`cubic_terms` in the form :func:`lawson_step` calls (``dims = (n,)``)."""
+    cubic_terms(x, p, out, width, dims[0])
 
 
 def _make_chunk_kernel(width: int, n: int):
@@ -140,7 +147,7 @@ def _make_chunk_kernel(width: int, n: int):
             k = 0
             countdown = stride
             for _ in range(n_steps):
-                _lawson_step(xc, pc, ec, hc, w, width, n)
+                lawson_step(xc, pc, ec, hc, w, width, d, _cubic, (n,))
                 countdown -= 1
                 if countdown == 0:  # never true when stride == 0
                     records[c, k] = xc
