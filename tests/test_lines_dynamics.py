@@ -158,3 +158,11 @@ def test_a_resonating_damper_pins_the_conductor() -> None:
     k = omega * np.sqrt(line.mass / line.tension)
     wave = response.y_max_m * abs(np.sin(k * damper.position))
     assert clamp < 0.2 * wave
+
+
+def test_with_damping_ratio_is_the_model_built_with_it(drake) -> None:
+    built = line_model(drake, 3.0, 3, damping_ratio=4e-4)
+    changed = line_model(drake, 3.0, 3, damping_ratio=1e-3).with_damping_ratio(4e-4)
+    # equal to round-off (the off-diagonal overlaps are 1e-35 either way)
+    assert np.allclose(changed.params.vector, built.params.vector, rtol=1e-12, atol=1e-20)
+    assert changed.damping_ratio == 4e-4

@@ -57,7 +57,7 @@ def slowflow_sweep(line: Line, winds: NDArray, modes: int = 7, decays: float = 2
                 start = None  # the band moved on entirely: from the seed
             response, steady = settled_response(line, float(u), modes, start,
                                                 follow=start is not None, damping_ratio=zeta,
-                                                decays=decays)
+                                                decays=decays, numbers=new_modes)
         state = np.concatenate([steady.a, steady.b])
         previous_modes = response.model.basis.modes
         zeta = response.model.damping_ratio

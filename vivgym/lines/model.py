@@ -41,6 +41,7 @@ value whose peaks stay inside the lock-in band; larger ones pull the peak to eve
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -93,6 +94,14 @@ class LineModel:
         """The basis modes' natural frequencies [Hz]."""
         return self.basis.omegas / (2.0 * math.pi * time_scale(self.line))
 
+    def with_damping_ratio(self, zeta: float) -> LineModel:
+        """The same model with self-damping ratio ``zeta``: only ``D`` changes, by
+        ``2(ζ' − ζ) B`` (``μ̄ = ζ`` in the lock-in mode's time unit); the basis is kept."""
+        p = self.params
+        damping = p.damping + 2.0 * (zeta - self.damping_ratio) * p.overlap
+        return dataclasses.replace(self, params=dataclasses.replace(p, damping=damping),
+                                   damping_ratio=float(zeta))
+
     def to_hz(self, omega: float) -> float:
         """A frequency of the model's time unit in Hz."""
         return float(omega) / (2.0 * math.pi * self.time_unit)
@@ -104,9 +113,8 @@ def band_modes(line: Line, wind_speed: float, count: int) -> NDArray[np.int64]:
         raise ValueError(f"modes: must be in [1, 15], got {count}")
     f_s = shedding_frequency(line, wind_speed)
     c = math.sqrt(line.tension / line.mass)
-    top = math.ceil(2.0 * line.span * f_s / c) + count + 2 + 2 * len(model_absorbers(
-        line.dampers, line.span, line.mass, line.ei))
     absorbers = model_absorbers(line.dampers, line.span, line.mass, line.ei)
+    top = math.ceil(2.0 * line.span * f_s / c) + count + 2 + 2 * len(absorbers)
     f = natural_frequencies(tension_parameter(line), absorbers, top) / (
         2.0 * math.pi * time_scale(line))
     order = np.argsort(np.abs(f - f_s), kind="stable")[:count]

@@ -146,11 +146,11 @@ def _model_omegas(model: LineModel) -> NDArray[np.float64]:
     return model.frequencies_hz * t0
 
 
-def rom_response(model: LineModel, start: NDArray | None = None, *, periods: float | None = None,
+def rom_response(model: LineModel, start: NDArray | None = None, *, decays: float = 60.0,
                  window: float = 200.0, steps_per_period: int = 24
                  ) -> tuple[LineResponse, NDArray]:
-    """The ROM integrated from ``start`` (state vector; default :data:`SEED`) for ``periods``
-    shedding periods (default 60 decay times of the band). Each mode's amplitude is its
+    """The ROM integrated from ``start`` (state vector; default :data:`SEED`) for ``decays``
+    decay times of the band's most lightly damped mode. Each mode's amplitude is its
     largest swing over the last ``window`` periods and its frequency that of its zero
     crossings; modes above a tenth of the largest at one frequency (to 1e-4) make a
     single-frequency state, whose amplitudes are then fitted with their phases. Steady when
@@ -164,9 +164,8 @@ def rom_response(model: LineModel, start: NDArray | None = None, *, periods: flo
     else:
         x0[:] = start
     batch = MultiModeLawson(p.vector, K, n, steps_per_period)
-    if periods is None:
-        decay = float(np.min(np.diag(p.damping) / np.diag(p.mass))) * 0.5
-        periods = 60.0 / decay / (2.0 * math.pi / p.omega_s)
+    decay = float(np.min(np.diag(p.damping) / np.diag(p.mass))) * 0.5
+    periods = decays / decay / (2.0 * math.pi / p.omega_s)
     per_window = round(window * steps_per_period)
     total = max(int(periods * steps_per_period) - 2 * per_window, 0)
     x, _ = batch.advance(x0[None], total)
@@ -231,15 +230,16 @@ def _complex_amplitudes(y: NDArray, t: NDArray, omega: float) -> NDArray[np.comp
 
 def settled_response(line: Line, wind_speed: float | None = None, modes: int = 7,
                      start: NDArray | None = None, *, follow: bool = False,
-                     damping_ratio: float | None = None, decays: float = 200.0
-                     ) -> tuple[LineResponse, SteadyState]:
+                     damping_ratio: float | None = None, decays: float = 200.0,
+                     numbers: NDArray | None = None) -> tuple[LineResponse, SteadyState]:
     """The slow flow's steady vibration with the power law's damping ratio at its own
     amplitude (fixed point to 0.5 %; the line's ``self_damping.ratio`` when it has one).
 
     ``start`` and ``follow`` as :func:`slowflow_response`; ``damping_ratio`` is the first
-    guess of the fixed point (default ``1e-3``); ``decays`` bounds each settling.
+    guess of the fixed point (default ``1e-3``); ``decays`` bounds each settling;
+    ``numbers`` gives the modes instead of the ``modes`` nearest the shedding frequency.
     """
-    model = line_model(line, wind_speed, modes, damping_ratio=damping_ratio)
+    model = line_model(line, wind_speed, modes, damping_ratio=damping_ratio, numbers=numbers)
     response, state = slowflow_response(model, start, follow=follow, decays=decays)
     if line.damping_ratio is None:
         for _ in range(30):
@@ -247,7 +247,7 @@ def settled_response(line: Line, wind_speed: float | None = None, modes: int = 7
                                             response.frequency_hz)
             if abs(zeta - model.damping_ratio) <= 1e-3 * zeta:
                 break
-            model = line_model(line, wind_speed, modes, damping_ratio=zeta)
+            model = model.with_damping_ratio(zeta)
             previous = response.y_max_m
             response, state = slowflow_response(model, np.concatenate([state.a, state.b]),
                                                 follow=True, decays=decays)

@@ -27,10 +27,7 @@ __all__ = ["plot_sweeps", "wind_sweep"]
 def _rom_rows(responses: list[LineResponse], decays: float) -> dict[str, list[Any]]:
     rows: dict[str, list[Any]] = {}
     for r in responses:
-        p = r.model.params
-        decay = float(np.min(np.diag(p.damping) / np.diag(p.mass))) * 0.5
-        periods = decays / decay / (2.0 * np.pi / p.omega_s)
-        rom, _ = rom_response(r.model, rom_state(r), periods=periods)
+        rom, _ = rom_response(r.model, rom_state(r), decays=decays)
         for key, value in rom.summary().items():
             if key not in ("modes", "modal_antinode_m"):
                 rows.setdefault(key, []).append(value)
