@@ -72,7 +72,7 @@ def test_one_mode_is_the_single_mode_slow_flow(name):
 @pytest.mark.parametrize("s", [2.0, 2000.0, 2.0e4])
 @pytest.mark.parametrize("modes", [[1, 2, 3], [97, 98, 99, 100, 101, 102, 103], [294, 300]])
 def test_integrals_of_the_bare_cable_are_the_sine_closed_forms(s, modes):
-    basis = multimode_basis(s, (), modes)
+    basis = multimode_basis(s, (), modes, integrals="quadrature")
     exact = sine_integrals(modes)
     for name, ref in exact.items():
         got = getattr(basis, name)
@@ -80,6 +80,9 @@ def test_integrals_of_the_bare_cable_are_the_sine_closed_forms(s, modes):
     n = np.array(modes, dtype=float)
     assert np.allclose(basis.omegas, n * np.pi * np.sqrt(n**2 * np.pi**2 + 2 * s * s),
                        rtol=1e-12, atol=0.0)
+    fast = multimode_basis(s, (), modes)  # the closed forms themselves, and the same modes
+    assert np.array_equal(fast.quartic, exact["quartic"])
+    assert np.array_equal(fast.omegas, basis.omegas)
 
 
 def test_sine_quartic_closed_form_against_quadrature():

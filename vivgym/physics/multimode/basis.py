@@ -15,13 +15,16 @@ linear model (the mode lies in the trial space). The integrals are Gauss–Legen
 panels that resolve the highest mode of the set and the boundary layers at every joint
 (:meth:`vivgym.physics.modes.ModeShape.quadrature`); ``Y'''`` jumps at the absorbers, ``Y''``
 does not, so every integrand is smooth on every panel. Without absorbers the shapes are
-``√2 sin jπξ`` and :func:`sine_integrals` gives the same integrals in closed form.
+``√2 sin jπξ`` and :func:`sine_integrals` gives the same integrals in closed form (to 1e-13 of
+the quadrature, ``tests/test_multimode.py``), which :func:`multimode_basis` then uses: they are
+faster and their zeros are exact zeros, which the kernels skip.
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 from numpy.typing import NDArray
@@ -72,8 +75,14 @@ class MultiModeBasis:
         return np.asarray(y, dtype=float) @ shapes.T
 
 
-def multimode_basis(s: float, absorbers: Sequence[Absorber], modes: Sequence[int]
-                    ) -> MultiModeBasis:
+@lru_cache(maxsize=512)
+def _coupled_mode(omega: float, s: float, absorbers: tuple[Absorber, ...]) -> ModeShape:
+    """:func:`mode_shape`, remembered: a wind sweep meets the same modes again and again."""
+    return mode_shape(omega, s, absorbers)
+
+
+def multimode_basis(s: float, absorbers: Sequence[Absorber], modes: Sequence[int], *,
+                    integrals: str = "auto") -> MultiModeBasis:
     """The exact coupled modes ``modes`` of a cable with tension parameter ``s`` and
     ``absorbers``, and their integrals (module docstring).
 
@@ -85,13 +94,23 @@ def multimode_basis(s: float, absorbers: Sequence[Absorber], modes: Sequence[int
         The absorbers (``ξ_p, α1p, α2p, k_p`` shape the modes).
     modes : sequence of int
         Distinct mode numbers ``≥ 1``.
+    integrals : {"auto", "quadrature"}
+        ``"auto"``: the closed forms of :func:`sine_integrals` when there are no absorbers,
+        else quadrature; ``"quadrature"``: quadrature always (the closed forms' check).
     """
+    if integrals not in ("auto", "quadrature"):
+        raise ValueError(f"integrals: must be 'auto' or 'quadrature', got {integrals!r}")
     numbers = np.array(sorted(int(m) for m in modes), dtype=np.int64)
     if len(numbers) == 0 or numbers[0] < 1 or len(set(numbers.tolist())) != len(numbers):
         raise ValueError(f"modes: need distinct mode numbers >= 1, got {list(modes)}")
     absorbers = tuple(absorbers)
     omegas = natural_frequencies(s, absorbers, int(numbers[-1]))[numbers - 1]
-    shapes = tuple(mode_shape(float(w), s, absorbers) for w in omegas)
+    shapes = tuple(_coupled_mode(float(w), float(s), absorbers) for w in omegas)
+    if not absorbers and integrals == "auto":
+        closed = sine_integrals(numbers)
+        return MultiModeBasis(modes=numbers, omegas=np.asarray(omegas, dtype=float),
+                              shapes=shapes, y_absorbers=np.zeros((0, len(numbers))),
+                              **closed)
     x, w = shapes[-1].quadrature()  # the highest mode's panels resolve every lower one
     values = np.stack([shape(x) for shape in shapes])  # (K, N)
     first = np.stack([shape.derivative(x, 1) for shape in shapes])
@@ -120,17 +139,11 @@ def sine_integrals(modes: Sequence[int]) -> dict[str, NDArray[np.float64]]:
     ``∫Y_iY_jY_kY_l = ½ [δ(i+j−k−l) + δ(i−j+k−l) + δ(i−j−k+l) − δ(i+j+k−l) − δ(i+j−k+l)
     − δ(i−j+k+l) − δ(−i+j+k+l)]``, δ of an integer being 1 at 0.
     """
-    n = [int(m) for m in modes]
-    size = len(n)
-    q = np.zeros((size,) * 4)
-    for a in range(size):
-        for b in range(size):
-            for c in range(size):
-                for d in range(size):
-                    i, j, k, m = n[a], n[b], n[c], n[d]
-                    plus = (i + j == k + m) + (i + k == j + m) + (i + m == j + k)
-                    minus = ((i + j + k == m) + (i + j + m == k) + (i + k + m == j)
-                             + (j + k + m == i))
-                    q[a, b, c, d] = 0.5 * (int(plus) - int(minus))
-    return {"overlap": np.eye(size), "slope": np.diag((np.pi * np.array(n)) ** 2),
-            "curvature": np.diag((np.pi * np.array(n)) ** 4), "quartic": q}
+    n = np.array([int(m) for m in modes], dtype=np.int64)
+    i, j, k, m = np.ix_(n, n, n, n)
+    plus = (i + j == k + m).astype(int) + (i + k == j + m) + (i + m == j + k)
+    minus = ((i + j + k == m).astype(int) + (i + j + m == k) + (i + k + m == j)
+             + (j + k + m == i))
+    q = 0.5 * (plus - minus).astype(float)
+    return {"overlap": np.eye(len(n)), "slope": np.diag((np.pi * n) ** 2),
+            "curvature": np.diag((np.pi * n) ** 4), "quartic": q}
