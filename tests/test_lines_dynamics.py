@@ -14,9 +14,22 @@ from vivgym.lines import load_line, lock_in
 from vivgym.lines.continuation import carry_over, slowflow_sweep
 from vivgym.lines.griffin import griffin_amplitude, mass_damping_unit, peak_amplitude
 from vivgym.lines.model import line_model
-from vivgym.lines.simulate import _model_omegas, _seed, rom_response, rom_state, simulate_line
+from vivgym.lines.simulate import (
+    _model_omegas,
+    _seed,
+    line_slow_flow,
+    rom_response,
+    rom_state,
+    simulate_line,
+    slowflow_response,
+)
 from vivgym.physics.multimode.slowflow import slow_flow_model
-from vivgym.physics.multimode.steady import _flow, relative_equilibrium, steady_state
+from vivgym.physics.multimode.steady import (
+    _flow,
+    relative_equilibrium,
+    single_mode_states,
+    steady_state,
+)
 
 
 @pytest.fixture(scope="module")
@@ -69,20 +82,27 @@ def _fixed(line, ratio: float):
 
 @pytest.mark.slow
 def test_slow_flow_agrees_with_the_rom_on_both_sides_of_the_hysteresis(drake) -> None:
+    # at 6.75 m/s the wind sheds at 47.97 Hz, between modes 218 (47.84 Hz) and 219 (48.07 Hz)
     line = _fixed(drake, 1.1e-3)
-    rising = slowflow_sweep(line, [6.25, 6.5, 6.75], 5)[-1]
-    falling = slowflow_sweep(line, [7.0, 6.875, 6.75], 5)[-1]
-    assert rising.steady and falling.steady
-    assert rising.dominant_mode != falling.dominant_mode  # two branches at one wind
-    # the wind sheds between the two modes: the rising wind keeps the lower one, the falling
-    # wind the upper one
     f_s = lock_in(line, 6.75)["shedding_hz"]
-    numbers = list(rising.model.basis.modes)
-    f = rising.model.frequencies_hz
-    low, high = rising.dominant_mode, falling.dominant_mode
-    assert high == low + 1
-    assert f[numbers.index(low)] < f_s < f[numbers.index(high)]
-    for branch in (rising, falling):
+    model = line_model(line, 6.75, 5)
+    numbers = list(model.basis.modes)
+    f = model.frequencies_hz
+    assert f[numbers.index(218)] < f_s < f[numbers.index(219)]
+    # a slowly rising wind keeps the mode below the shedding frequency, a falling one a mode
+    # above it: two states at one wind
+    rising = slowflow_sweep(line, np.linspace(6.71, 6.75, 5), 5)[-1]
+    falling = slowflow_sweep(line, np.linspace(6.79, 6.75, 5), 5)[-1]
+    assert rising.steady and falling.steady
+    assert f[numbers.index(rising.dominant_mode)] < f_s < f[numbers.index(falling.dominant_mode)]
+    # the stable single-frequency states at this wind, below and above f_s, each against a
+    # long ROM run started on it
+    states = single_mode_states(line_slow_flow(model))
+    branches = [slowflow_response(model, root, follow=True)[0] for root, _ in states]
+    sides = {bool(f[numbers.index(b.dominant_mode)] > f_s) for b in branches}
+    assert sides == {False, True}
+    for branch in branches:
+        assert branch.steady and branch.coherent
         rom, _ = rom_response(branch.model, rom_state(branch))
         assert rom.steady
         assert rom.dominant_mode == branch.dominant_mode
