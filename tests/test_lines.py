@@ -315,7 +315,11 @@ def test_line_model_is_the_paper_model_in_the_lock_in_mode_time_unit() -> None:
     fluid = p.damping[1, 1] / (2.0 * p.mass[1, 1]) - 3e-4
     expected = line.drag_coefficient * line.air_density * line.diameter**2 / (
         8 * math.pi * line.strouhal * line.mass)
-    assert fluid == pytest.approx(expected * p.omega_s, rel=1e-9)
+    # the wake's linear frequency sits 1 − ε²/16 above St U/D (its limit cycle sheds at it);
+    # the drag c = (C_D/2)ρUD does not depend on it
+    strouhal = 2 * math.pi * line.strouhal * 3.0 / line.diameter * model.time_unit
+    assert p.omega_s * (1.0 - line.van_der_pol**2 / 16.0) == pytest.approx(strouhal, rel=1e-12)
+    assert fluid == pytest.approx(expected * strouhal, rel=1e-9)
     assert pytest.approx(0.5 * 0.3 * 12.0) == p.A
     assert p.F == 0.0
 

@@ -13,16 +13,19 @@ from vivgym.cli.main import main
 from vivgym.lines import load_line, lock_in
 from vivgym.lines.continuation import carry_over, slowflow_sweep
 from vivgym.lines.griffin import griffin_amplitude, mass_damping_unit, peak_amplitude
-from vivgym.lines.model import line_model
+from vivgym.lines.model import equivalent_damping_ratio, free_wake_frequency_ratio, line_model
 from vivgym.lines.simulate import (
+    _crossing_frequency,
     _model_omegas,
     _seed,
     line_slow_flow,
     rom_response,
     rom_state,
+    settled_response,
     simulate_line,
     slowflow_response,
 )
+from vivgym.physics.multimode.lawson import MultiModeLawson
 from vivgym.physics.multimode.slowflow import slow_flow_model
 from vivgym.physics.multimode.steady import (
     _flow,
@@ -70,6 +73,34 @@ def test_relative_equilibrium_solves_the_flow(drake) -> None:
     assert np.max(np.abs(f - 1j * nu * root)) <= 1e-10 * np.max(np.abs(root))
 
 
+@pytest.mark.parametrize(("wind", "coherent"), [(3.0, False), (5.0, True)])
+def test_settled_damping_is_the_power_law_at_the_amplitude(drake, wind, coherent) -> None:
+    # 3 m/s: neighbouring modes at their own frequencies, the ratio retuned as it settles;
+    # 5 m/s: one frequency, by the secant on log ζ
+    response, state = settled_response(drake, wind, 7, decays=60.0)
+    assert state.steady and state.coherent == coherent
+    target = equivalent_damping_ratio(drake, response.y_max_m, response.frequency_hz)
+    assert response.model.damping_ratio == pytest.approx(target, rel=5e-3 if not coherent
+                                                          else 1e-3)
+
+
+def test_the_free_wake_sheds_at_the_strouhal_frequency(drake) -> None:
+    # the ROM's exact Van der Pol wake, the cable held still (no lift): its limit cycle is
+    # 1 − ε²/16 slower than its linear frequency, which the line model sets above St U/D
+    model = line_model(drake, 7.0, 1)
+    p = dataclasses.replace(model.params, lift=0.0 * model.params.lift)
+    batch = MultiModeLawson(p.vector, 1, 0, 64)
+    x = np.zeros(4)
+    x[2] = 0.01
+    x, _ = batch.advance(x[None], 64 * 400)
+    _, records = batch.advance(x, 64 * 200, stride=1)
+    q = records[0][:, 2]
+    omega = _crossing_frequency(q, float(batch.h[0]))
+    assert np.max(np.abs(records[0][:, 0])) == 0.0
+    assert model.to_hz(omega) == pytest.approx(lock_in(drake, 7.0)["shedding_hz"], rel=1e-4)
+    assert free_wake_frequency_ratio(0.3) == pytest.approx(1.0 - 0.09 / 16.0)
+
+
 def test_carry_over_keeps_shared_modes() -> None:
     state = np.array([1, 2, 3, 4, 5, 6], dtype=complex)  # A on modes 10, 11, 12; then B
     out = carry_over(state, np.array([10, 11, 12]), np.array([11, 12, 13]))
@@ -111,10 +142,7 @@ def test_slow_flow_agrees_with_the_rom_on_both_sides_of_the_hysteresis(drake) ->
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("wind", [1.0, 2.0, 3.0, 4.0, 5.0, 6.0,
-                                  pytest.param(7.0, marks=pytest.mark.xfail(
-                                      strict=True, reason="mode 225 wins, lock-in names 227 "
-                                      "(the model's peak lies at f_n/f_s ≈ 0.99)"))])
+@pytest.mark.parametrize("wind", [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0])
 def test_simulate_locks_in_the_lockin_mode_from_rest(drake, wind: float) -> None:
     out = simulate_line(drake, wind, 7)
     assert abs(out["dominant_mode"] - lock_in(drake, wind)["mode"]) <= 1

@@ -15,6 +15,7 @@ from vivgym.params import Absorber
 from vivgym.physics import rom
 from vivgym.physics import slowflow as sf
 from vivgym.physics.basis import modal_basis
+from vivgym.physics.modes import mode_shape, natural_frequencies, sine_mode
 from vivgym.physics.multimode import equations as mm
 from vivgym.physics.multimode.basis import multimode_basis, sine_integrals
 from vivgym.physics.multimode.lawson import MultiModeLawson
@@ -82,7 +83,21 @@ def test_integrals_of_the_bare_cable_are_the_sine_closed_forms(s, modes):
                        rtol=1e-12, atol=0.0)
     fast = multimode_basis(s, (), modes)  # the closed forms themselves, and the same modes
     assert np.array_equal(fast.quartic, exact["quartic"])
-    assert np.array_equal(fast.omegas, basis.omegas)
+    assert np.allclose(fast.omegas, basis.omegas, rtol=1e-12, atol=0.0)
+
+
+@pytest.mark.parametrize("number", [1, 7, 226, 300])
+def test_sine_mode_is_the_computed_mode_of_the_bare_cable(number):
+    s = 5357.0
+    exact = sine_mode(number, s)
+    omega = natural_frequencies(s, (), number)[-1]
+    assert exact.omega == pytest.approx(omega, rel=1e-12)
+    computed = mode_shape(omega, s, ())
+    xi = np.linspace(0.0, 1.0, 1001)
+    for order in (0, 1, 2):
+        scale = (number * np.pi) ** order
+        assert np.max(np.abs(exact.derivative(xi, order) - computed.derivative(xi, order))
+                      ) <= 1e-9 * scale
 
 
 def test_sine_quartic_closed_form_against_quadrature():

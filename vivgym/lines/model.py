@@ -11,10 +11,13 @@ Biolley 2004, in the paper's form with ``G C_L0² = ε``)::
     Q̈ − Ω_s G (C_L0² − 4Q²) Q̇ + Ω_s² Q = A_c Ẅ/D        (acceleration coupling, default)
                                        or Ω_s F̄ Ẇ/D      (the paper's velocity coupling)
 
-``Ω_s = 2π St U/D``. With ``w = W/D``, ``ξ = x/L`` and ``τ = t/T₀``, ``T₀ = L² sqrt(m/EI)``,
-dividing by ``m D/T₀²`` gives the paper's dimensionless model (docs/lines.md §7) with
+``Ω_s = 2π St U/(D(1 − ε²/16))``: the wake's linear frequency, set so that its free limit
+cycle, ``1 − ε²/16`` slower, sheds at the Strouhal frequency
+(:func:`free_wake_frequency_ratio`). With ``w = W/D``, ``ξ = x/L`` and ``τ = t/T₀``,
+``T₀ = L² sqrt(m/EI)``, dividing by ``m D/T₀²`` gives the paper's dimensionless model
+(docs/lines.md §7) with
 
-    s = L sqrt(H/(2EI)),   λ = EA D²/EI,   f_L = ρU²L⁴/(2EI),   ᾱ = π St C_D,
+    s = L sqrt(H/(2EI)),   λ = EA D²/EI,   f_L = ρU²L⁴/(2EI),   ᾱ = π St C_D/(1 − ε²/16),
     μ̄ = ζ ω̄_n,   G = ε/C_L0²,   A_c = C_L0 A/2,   ω̄_s = Ω_s T₀,
 
 and the dampers' branches as its absorbers (:func:`vivgym.lines.dampers.model_absorbers`).
@@ -56,7 +59,8 @@ from vivgym.physics.modes import natural_frequencies
 from vivgym.physics.multimode.basis import MultiModeBasis, multimode_basis
 from vivgym.physics.multimode.equations import MultiModeParameters, multimode_parameters
 
-__all__ = ["LineModel", "band_modes", "equivalent_damping_ratio", "line_model"]
+__all__ = ["LineModel", "band_modes", "equivalent_damping_ratio", "free_wake_frequency_ratio",
+           "line_model"]
 
 
 @dataclass(frozen=True)
@@ -107,6 +111,16 @@ class LineModel:
         return float(omega) / (2.0 * math.pi * self.time_unit)
 
 
+def free_wake_frequency_ratio(epsilon: float) -> float:
+    """``1 − ε²/16``: the frequency of the free wake's limit cycle over its linear frequency
+    ``Ω`` (the Van der Pol oscillator ``q̈ − εΩ(1 − 4q²/C_L0²)q̇ + Ω²q = 0`` to second
+    order in ``ε``; the slow flow's wake phase rate ``w = −Ω ε²/16``). The Strouhal
+    frequency ``St U/D`` is the frequency of the shedding observed, i.e. of the limit cycle,
+    so the model's ``Ω`` is ``2π St U/D`` over this ratio (0.56 % above it at ``ε = 0.3``,
+    more than the spacing of the modes above 110 on a 300 m Drake span)."""
+    return 1.0 - epsilon * epsilon / 16.0
+
+
 def band_modes(line: Line, wind_speed: float, count: int) -> NDArray[np.int64]:
     """The ``count`` coupled modes whose frequencies lie nearest ``St U/D``, ascending."""
     if not 1 <= count <= 15:
@@ -146,8 +160,9 @@ def line_model(line: Line, wind_speed: float | None = None, modes: int = 7,
     basis = multimode_basis(tension_parameter(line), absorbers, numbers)
     t0 = time_scale(line)
     f_s = shedding_frequency(line, u)
-    omega_s = 2.0 * math.pi * f_s * t0
-    reference = float(basis.omegas[np.argmin(np.abs(basis.omegas - omega_s))])
+    ratio = free_wake_frequency_ratio(line.van_der_pol)
+    omega_s = 2.0 * math.pi * f_s * t0 / ratio
+    reference = float(basis.omegas[np.argmin(np.abs(basis.omegas - omega_s * ratio))])
     zeta = (damping_ratio if damping_ratio is not None else
             line.damping_ratio if line.damping_ratio is not None else 1e-3)
     C_L0 = line.lift_coefficient
@@ -155,7 +170,8 @@ def line_model(line: Line, wind_speed: float | None = None, modes: int = 7,
     params = multimode_parameters(
         basis, s=tension_parameter(line), lam=line.ea * line.diameter**2 / line.ei,
         mu=zeta * reference, f_L=line.air_density * u**2 * line.span**4 / (2.0 * line.ei),
-        alpha=math.pi * line.strouhal * line.drag_coefficient, omega_s=omega_s,
+        # ᾱ/ω̄_s is the drag (C_D/2)ρUD whatever the wake's Ω: ᾱ = π St C_D at Ω = Ω_s
+        alpha=math.pi * line.strouhal * line.drag_coefficient / ratio, omega_s=omega_s,
         G=line.van_der_pol / C_L0**2, C_L0=C_L0,
         F=0.0 if acceleration else line.velocity_coupling,
         A=0.5 * C_L0 * line.acceleration_coupling if acceleration else 0.0,

@@ -14,6 +14,7 @@ modal amplitude), and the bending amplitude and stress at the clamp of
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -24,12 +25,11 @@ from vivgym.lines.config import Line
 from vivgym.lines.model import LineModel, equivalent_damping_ratio, line_model
 from vivgym.lines.stress import bending_amplitude, poffenberger_swart
 from vivgym.physics.multimode.lawson import MultiModeLawson
-from vivgym.physics.multimode.slowflow import slow_flow_model
-from vivgym.physics.multimode.steady import SteadyState, steady_state
+from vivgym.physics.multimode.slowflow import SlowFlowModel, slow_flow_model
+from vivgym.physics.multimode.steady import SteadyState, rotation_rate, steady_state
 
-__all__ = ["BACKENDS", "LineResponse", "rom_response", "rom_state", "settled_response",
-           "simulate_line",
-           "slowflow_response"]
+__all__ = ["BACKENDS", "LineResponse", "first_damping_ratio", "rom_response", "rom_state",
+           "settled_response", "simulate_line", "slowflow_response"]
 
 BACKENDS = ("slowflow", "rom")
 SEED = 0.01
@@ -113,17 +113,35 @@ def _seed(model: LineModel) -> tuple[NDArray, NDArray]:
     return np.zeros(K, dtype=complex), np.full(K, 0.5 * SEED * free, dtype=complex)
 
 
+Retune = Callable[[LineModel, SlowFlowModel, NDArray, NDArray], LineModel]
+"""``retune(model, flow, z, peak)``: the model to go on with after a window of integration
+(``z`` the state, ``peak`` the window's peak moduli); ``model`` itself when it stands."""
+
+
 def slowflow_response(model: LineModel, start: NDArray | None = None, *, follow: bool = False,
-                      decays: float = 200.0) -> tuple[LineResponse, SteadyState]:
+                      decays: float = 200.0, retune: Retune | None = None
+                      ) -> tuple[LineResponse, SteadyState]:
     """The state the slow flow settles on from ``start`` (``(A, B)`` in its modal
     coordinates, complex ``2K``; default :data:`SEED`), or (``follow``) the relative
     equilibrium Newton reaches from ``start`` if it is stable; at most ``decays`` decay
-    times of the band are integrated."""
+    times of the band are integrated, with the model changed by ``retune`` on the way
+    (:func:`~vivgym.physics.multimode.steady.steady_state`). The response belongs to the
+    last model."""
     flow = line_slow_flow(model)
     z0 = np.concatenate(_seed(model)) if start is None else np.asarray(start, dtype=complex)
     slowest = float(np.min(flow.decay_rates))
+    current = {"model": model, "flow": flow}
+
+    def flow_retune(f: SlowFlowModel, z: NDArray, peak: NDArray) -> SlowFlowModel:
+        new = retune(current["model"], f, z, peak)
+        if new is not current["model"]:
+            current["model"], current["flow"] = new, line_slow_flow(new)
+        return current["flow"]
+
     state = steady_state(flow, z0, follow=follow and start is not None,
-                         max_time=decays / slowest)
+                         max_time=decays / slowest,
+                         retune=None if retune is None else flow_retune)
+    model, flow = current["model"], current["flow"]
     cable = flow.cable @ state.a
     response = LineResponse(model=model, y=cable, b=state.b,
                             frequency_hz=model.to_hz(model.params.omega_s + state.nu),
@@ -228,32 +246,100 @@ def _complex_amplitudes(y: NDArray, t: NDArray, omega: float) -> NDArray[np.comp
     return 0.5 * (coef[0] + 1j * coef[1])
 
 
+def first_damping_ratio(line: Line, wind_speed: float | None = None) -> float:
+    """The power law's equivalent ratio at the energy balance's amplitude and ``St U/D``: the
+    first guess of :func:`settled_response` (the slow flow's amplitude is within 8 % of the
+    balance's at 4–7 m/s on a bare Drake span, and within a factor 2 below; docs/lines.md
+    §10). ``1e-3`` when the balance has no root."""
+    from vivgym.lines.energy_balance import energy_balance
+
+    try:
+        balance = energy_balance(line, wind_speed)
+    except ValueError:
+        return 1e-3
+    return equivalent_damping_ratio(line, balance["y_max_m"], balance["frequency_hz"])
+
+
 def settled_response(line: Line, wind_speed: float | None = None, modes: int = 7,
                      start: NDArray | None = None, *, follow: bool = False,
                      damping_ratio: float | None = None, decays: float = 200.0,
-                     numbers: NDArray | None = None) -> tuple[LineResponse, SteadyState]:
+                     numbers: NDArray | None = None, iterations: int = 12
+                     ) -> tuple[LineResponse, SteadyState]:
     """The slow flow's steady vibration with the power law's damping ratio at its own
-    amplitude (fixed point to 0.5 %; the line's ``self_damping.ratio`` when it has one).
+    amplitude (the line's ``self_damping.ratio`` when it has one).
+
+    The ratio solves ``ζ = ζ_P(y(ζ))`` (:func:`~vivgym.lines.model.equivalent_damping_ratio`
+    at the amplitude ``y(ζ)`` the slow flow reaches with ``ζ``): a multi-frequency state
+    is retuned window by window as it settles (to 0.5 %); a relative equilibrium by the
+    secant method on ``log ζ``, each solve starting from the last state, to 0.1 % in ``ζ`` or
+    0.5 % in ``y`` (at most ``iterations`` solves; a state still not steady after three
+    stops it). A first solve that ends unsteady is followed by Newton from its end, which
+    finds a relative equilibrium the trajectory wanders near.
 
     ``start`` and ``follow`` as :func:`slowflow_response`; ``damping_ratio`` is the first
-    guess of the fixed point (default ``1e-3``); ``decays`` bounds each settling;
+    guess (default :func:`first_damping_ratio`); ``decays`` bounds each settling;
     ``numbers`` gives the modes instead of the ``modes`` nearest the shedding frequency.
     """
+    if damping_ratio is None and line.damping_ratio is None:
+        damping_ratio = first_damping_ratio(line, wind_speed)
     model = line_model(line, wind_speed, modes, damping_ratio=damping_ratio, numbers=numbers)
-    response, state = slowflow_response(model, start, follow=follow, decays=decays)
-    if line.damping_ratio is None:
-        for _ in range(30):
-            zeta = equivalent_damping_ratio(line, max(response.y_max_m, 1e-6 * line.diameter),
-                                            response.frequency_hz)
-            if abs(zeta - model.damping_ratio) <= 1e-3 * zeta:
-                break
-            model = model.with_damping_ratio(zeta)
-            previous = response.y_max_m
-            response, state = slowflow_response(model, np.concatenate([state.a, state.b]),
-                                                follow=True, decays=decays)
-            if abs(response.y_max_m - previous) <= 5e-3 * max(previous, 1e-30):
-                break
+    if line.damping_ratio is not None:
+        return slowflow_response(model, start, follow=follow, decays=decays)
+    response, state = slowflow_response(model, start, follow=follow, decays=decays,
+                                        retune=_power_law)
+    model = response.model
+    history: list[tuple[float, float]] = []  # (log ζ, log ζ_P(y(ζ)) − log ζ)
+    for count in range(iterations):
+        here = math.log(model.damping_ratio)
+        history.append((here, math.log(_power_law_ratio(response)) - here))
+        if abs(history[-1][1]) <= _RATIO_TOL or (state.steady and not state.coherent):
+            break  # a steady multi-frequency state was retuned while it settled
+        if not state.steady and count >= 2:
+            break
+        step = history[-1][1]
+        if len(history) >= 2:
+            (l0, g0), (l1, g1) = history[-2], history[-1]
+            if g1 != g0 and (l1 - l0) * (g1 - g0) < 0.0:  # g falls through its root
+                step = -g1 * (l1 - l0) / (g1 - g0)
+        step = max(-2.0, min(2.0, step))  # at most a factor e² a step
+        previous = response.y_max_m
+        response, state = slowflow_response(
+            model.with_damping_ratio(math.exp(here + step)),
+            np.concatenate([state.a, state.b]), follow=True, decays=decays,
+            retune=_power_law)
+        model = response.model
+        if abs(response.y_max_m - previous) <= 5e-3 * max(previous, 1e-30) and count >= 1:
+            break
     return response, state
+
+
+_RATIO_TOL = 1e-3
+"""Relative tolerance of the power law's damping ratio at the amplitude reached."""
+_RETUNE_TOL = 5e-3
+"""The same while a multi-frequency state settles: its window peaks scatter by the settling
+tolerance (0.5 %), and ``ζ_P ∝ y^0.44`` (``l − 2`` of the power law) follows them."""
+
+
+def _power_law_ratio(response: LineResponse) -> float:
+    """:func:`~vivgym.lines.model.equivalent_damping_ratio` at a response's amplitude."""
+    line = response.model.line
+    return equivalent_damping_ratio(line, max(response.y_max_m, 1e-6 * line.diameter),
+                                    response.frequency_hz)
+
+
+def _power_law(model: LineModel, flow: SlowFlowModel, z: NDArray, peak: NDArray
+               ) -> LineModel:
+    """:data:`Retune` to the power law's ratio at a window's peak amplitudes (the envelope
+    ``2D max_x Σ_j |Y_j(x)| peak_j`` of modes at their own frequencies), at the cable's
+    rotation frequency."""
+    K = flow.modes
+    line = model.line
+    y = 2.0 * float(np.max(np.abs(_grid(model) @ flow.cable) @ peak[:K])) * line.diameter
+    f = model.to_hz(model.params.omega_s + rotation_rate(flow, z))
+    zeta = equivalent_damping_ratio(line, max(y, 1e-6 * line.diameter), f)
+    if abs(math.log(zeta / model.damping_ratio)) <= _RETUNE_TOL:
+        return model
+    return model.with_damping_ratio(zeta)
 
 
 def simulate_line(line: Line, wind_speed: float | None = None, modes: int = 7,

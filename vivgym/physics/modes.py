@@ -28,6 +28,7 @@ that it stays well conditioned for ``s`` in the thousands and modes in the hundr
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -44,6 +45,7 @@ __all__ = [
     "frequency_count",
     "mode_shape",
     "natural_frequencies",
+    "sine_mode",
 ]
 
 
@@ -278,6 +280,18 @@ class ModeShape:
         x = (mid[:, None] + half[:, None] * nodes[None, :]).ravel()
         w = (half[:, None] * weights[None, :]).ravel()
         return x, w
+
+
+def sine_mode(number: int, s: float) -> ModeShape:
+    """Mode ``number`` of the cable without absorbers: exactly ``√2 sin(nπξ)`` (pinned ends,
+    ``Y = Y'' = 0``, for any tension and bending stiffness), at ``ω = nπ sqrt(n²π² + 2s²)``."""
+    if number < 1:
+        raise ValueError(f"number: must be >= 1, got {number}")
+    a = number * math.pi
+    omega = float(bare_frequency(number, s))
+    b = float(wavenumbers(omega, s)[1])
+    return ModeShape(omega=omega, s=float(s), a=a, b=b, edges=np.array([0.0, 1.0]),
+                     coefficients=np.array([[math.sqrt(2.0), 0.0, 0.0, 0.0]]), residual=0.0)
 
 
 def mode_shape(omega: float, s: float, absorbers: tuple[Absorber, ...]) -> ModeShape:

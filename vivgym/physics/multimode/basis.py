@@ -30,7 +30,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from vivgym.params import Absorber
-from vivgym.physics.modes import ModeShape, mode_shape, natural_frequencies
+from vivgym.physics.modes import ModeShape, mode_shape, natural_frequencies, sine_mode
 
 __all__ = ["MultiModeBasis", "multimode_basis", "sine_integrals"]
 
@@ -104,13 +104,13 @@ def multimode_basis(s: float, absorbers: Sequence[Absorber], modes: Sequence[int
     if len(numbers) == 0 or numbers[0] < 1 or len(set(numbers.tolist())) != len(numbers):
         raise ValueError(f"modes: need distinct mode numbers >= 1, got {list(modes)}")
     absorbers = tuple(absorbers)
+    if not absorbers and integrals == "auto":
+        shapes = tuple(sine_mode(int(n), s) for n in numbers)
+        return MultiModeBasis(modes=numbers, omegas=np.array([y.omega for y in shapes]),
+                              shapes=shapes, y_absorbers=np.zeros((0, len(numbers))),
+                              **sine_integrals(numbers))
     omegas = natural_frequencies(s, absorbers, int(numbers[-1]))[numbers - 1]
     shapes = tuple(_coupled_mode(float(w), float(s), absorbers) for w in omegas)
-    if not absorbers and integrals == "auto":
-        closed = sine_integrals(numbers)
-        return MultiModeBasis(modes=numbers, omegas=np.asarray(omegas, dtype=float),
-                              shapes=shapes, y_absorbers=np.zeros((0, len(numbers))),
-                              **closed)
     x, w = shapes[-1].quadrature()  # the highest mode's panels resolve every lower one
     values = np.stack([shape(x) for shape in shapes])  # (K, N)
     first = np.stack([shape.derivative(x, 1) for shape in shapes])

@@ -31,6 +31,7 @@ wind sweep. Steady states: :mod:`vivgym.physics.multimode.steady`.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numba
 import numpy as np
@@ -116,7 +117,11 @@ class SlowFlowModel:
         return np.diag(self.linear).imag.copy()
 
     def arrays(self) -> tuple:
-        """The arguments of :func:`slow_rhs` after the state."""
+        """The arguments of :func:`slow_rhs` after the state (made once per model)."""
+        return self._arrays
+
+    @cached_property
+    def _arrays(self) -> tuple:
         return (np.ascontiguousarray(self.linear, dtype=np.complex128),
                 np.ascontiguousarray(self.lift), np.ascontiguousarray(self.gain),
                 np.ascontiguousarray(self.stretch), np.ascontiguousarray(self.relative),
@@ -131,17 +136,11 @@ class SlowFlowModel:
         K = self.modes
         t = self.wake_tensor
         cut = 1e-13 * max(float(np.max(np.abs(t))), 1e-300)
-        index, value = [], []
-        for i in range(K):
-            for j in range(K):
-                for k in range(j, K):
-                    for m in range(K):
-                        v = t[i, j, k, m] * (1.0 if j == k else 2.0)
-                        if abs(v) > cut:
-                            index.append((i, j, k, m))
-                            value.append(v)
-        return (np.array(index, dtype=np.int64).reshape(-1, 4),
-                np.array(value, dtype=float))
+        i, j, k, m = np.meshgrid(*(np.arange(K),) * 4, indexing="ij")
+        value = t * np.where(j == k, 1.0, 2.0)
+        keep = (j <= k) & (np.abs(value) > cut)  # C order: i, then j ≤ k, then m
+        return (np.stack([i[keep], j[keep], k[keep], m[keep]], axis=1).astype(np.int64),
+                value[keep].astype(float))
 
 
 def coupled_modes(params: MultiModeParameters, near: NDArray[np.float64]

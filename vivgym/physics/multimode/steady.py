@@ -16,6 +16,7 @@ modes beating, say), it integrates on and reports the envelope of the last windo
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numba
@@ -24,7 +25,8 @@ from numpy.typing import NDArray
 
 from vivgym.physics.multimode.slowflow import SlowFlowModel, slow_rhs
 
-__all__ = ["SteadyState", "relative_equilibrium", "settle", "single_mode_states", "steady_state"]
+__all__ = ["SteadyState", "relative_equilibrium", "rotation_rate", "settle",
+           "single_mode_states", "steady_state"]
 
 _A = np.array([[0, 0, 0, 0, 0, 0],
                [1 / 5, 0, 0, 0, 0, 0],
@@ -49,10 +51,10 @@ def _flow(z: NDArray, args: tuple, out: NDArray) -> None:
 
 
 @numba.njit(cache=True)
-def _integrate(z: NDArray, args: tuple, duration: float, h: float, rtol: float
-               ) -> tuple[NDArray, float]:
+def _integrate(z: NDArray, args: tuple, duration: float, h: float, rtol: float,
+               peak: NDArray) -> tuple[NDArray, float]:
     """Dormand–Prince 5(4) from ``z`` over ``duration``; returns the end state and the last
-    step."""
+    step, and raises ``peak[i]`` to the largest ``|z_i|`` met at the steps."""
     d = z.shape[0]
     k = np.empty((7, d), dtype=np.complex128)
     stage = np.empty(d, dtype=np.complex128)
@@ -78,6 +80,8 @@ def _integrate(z: NDArray, args: tuple, duration: float, h: float, rtol: float
             t += h
             z[:] = stage
             k[0] = k[6]
+            for i in range(d):
+                peak[i] = max(peak[i], abs(z[i]))
         h *= min(4.0, max(0.2, 0.9 * (1.0 / max(err, 1e-10)) ** 0.2))
     return z, h
 
@@ -171,10 +175,17 @@ class SteadyState:
 
 
 def _rate(z: NDArray, args: tuple) -> float:
+    """The cable's mean rotation rate ``Im(A^H A')/|A|²`` (``ν`` of a relative equilibrium)."""
     f = np.empty_like(z)
     _flow(z, args, f)
     return float(np.vdot(z[:len(z) // 2], f[:len(z) // 2]).imag
                  / max(np.vdot(z[:len(z) // 2], z[:len(z) // 2]).real, 1e-300))
+
+
+def rotation_rate(model: SlowFlowModel, z: NDArray) -> float:
+    """The cable's mean rotation rate at ``z`` in the frame of ``ω̄_s``: its response frequency
+    is ``ω̄_s`` plus this (that of the largest modes for a multi-frequency state)."""
+    return _rate(np.asarray(z, dtype=np.complex128), model.arrays())
 
 
 def relative_equilibrium(model: SlowFlowModel, z: NDArray, nu: float | None = None,
@@ -215,16 +226,26 @@ def _equilibrium(model: SlowFlowModel, z: NDArray, nu: float | None, iterations:
     return root, float(u[-1]), True, stable, direction
 
 
-def settle(model: SlowFlowModel, z: NDArray, duration: float, h: float | None = None
-           ) -> tuple[NDArray, float]:
-    """Integrate from ``z`` over ``duration`` (:func:`_integrate`, rtol 1e-7)."""
+SETTLE_RTOL = 1e-5
+"""Relative tolerance of :func:`settle`. The settled amplitudes of a bare Drake span at
+1–6 m/s (multi-frequency states included) agree with those at ``1e-7`` to four digits, at
+half the cost; at ``1e-4`` they drift by 0.7 %."""
+
+
+def settle(model: SlowFlowModel, z: NDArray, duration: float, h: float | None = None,
+           peak: NDArray | None = None, rtol: float = SETTLE_RTOL) -> tuple[NDArray, float]:
+    """Integrate from ``z`` over ``duration`` (:func:`_integrate`); ``peak``, if given, is
+    raised to the largest ``|z_i|`` on the way."""
     z = np.array(z, dtype=np.complex128)
     h = 0.1 / model.omega_s if h is None else h
-    return _integrate(z, model.arrays(), float(duration), h, 1e-7)
+    peak = np.zeros(len(z)) if peak is None else peak
+    return _integrate(z, model.arrays(), float(duration), h, float(rtol), peak)
 
 
 def steady_state(model: SlowFlowModel, z0: NDArray, *, follow: bool = False,
-                 max_time: float | None = None, tol: float = 5e-3) -> SteadyState:
+                 max_time: float | None = None, tol: float = 5e-3,
+                 retune: Callable[[SlowFlowModel, NDArray, NDArray], SlowFlowModel] | None
+                 = None) -> SteadyState:
     """The state the slow flow settles on from ``z0 = (A, B)``.
 
     Parameters
@@ -238,8 +259,14 @@ def steady_state(model: SlowFlowModel, z0: NDArray, *, follow: bool = False,
     max_time : float, optional
         Longest slow time integrated (default 200 decay times of the band).
     tol : float
-        Relative change of the amplitudes between two windows of two decay times below
-        which a multi-frequency state counts as steady.
+        Relative change of the modal amplitudes' peaks between two windows of two decay
+        times below which a multi-frequency state counts as steady; its amplitudes are then
+        the last window's peaks (modes at their own frequencies beat: the instantaneous
+        ``|A_j|`` swing within a window, their peaks do not).
+    retune : callable, optional
+        ``retune(model, z, peak)`` after each window of the integration whose peaks are
+        within 10 % of the last window's: the flow to go on with (an amplitude-dependent
+        damping, say); the state is steady only once it returns ``model`` itself.
     """
     K = model.modes
     args = model.arrays()
@@ -258,17 +285,30 @@ def steady_state(model: SlowFlowModel, z0: NDArray, *, follow: bool = False,
     t, h = 0.0, None
     window = 2.0 / decay
     previous = np.abs(z)
+    peak = np.abs(z)
     while t < max_time:
-        z, h = settle(model, z, window, h)
+        peak = np.zeros(len(z))
+        z, h = settle(model, z, window, h, peak)
         t += window
         root, nu, ok, stable = relative_equilibrium(model, z)
         if ok and stable and np.linalg.norm(np.abs(root) - np.abs(z)) < 0.1 * np.linalg.norm(z):
             return SteadyState(root[:K], root[K:], nu, True, True, t)
-        amplitudes = np.abs(z)
-        if np.linalg.norm(amplitudes - previous) <= tol * np.linalg.norm(amplitudes):
-            return SteadyState(z[:K], z[K:], _rate(z, args), True, False, t)
-        previous = amplitudes
-    return SteadyState(z[:K], z[K:], _rate(z, args), False, False, t)
+        change = np.linalg.norm(peak - previous) / max(np.linalg.norm(peak), 1e-300)
+        # retuned once the transient is over (within 10 % of the last window)
+        same = retune is None or change > 0.1 or (new := retune(model, z, peak)) is model
+        if same and change <= tol:
+            return _peaks(z, peak, args, t, True)
+        if not same:
+            model, args = new, new.arrays()
+        previous = peak
+    return _peaks(z, peak, args, t, False)
+
+
+def _peaks(z: NDArray, peak: NDArray, args: tuple, t: float, steady: bool) -> SteadyState:
+    """A multi-frequency state: the window's peak amplitudes with the last phases."""
+    K = len(z) // 2
+    a = peak * np.exp(1j * np.angle(z))
+    return SteadyState(a[:K], a[K:], _rate(z, args), steady, False, t)
 
 
 def single_mode_states(model: SlowFlowModel) -> list[tuple[NDArray, float]]:
