@@ -101,6 +101,25 @@ def test_the_free_wake_sheds_at_the_strouhal_frequency(drake) -> None:
     assert free_wake_frequency_ratio(0.3) == pytest.approx(1.0 - 0.09 / 16.0)
 
 
+def test_a_coarse_sweep_computes_each_seeded_point_once(drake, monkeypatch) -> None:
+    import vivgym.lines.continuation as continuation
+
+    calls: list[tuple[float, bool]] = []
+    settled = continuation.settled_response
+
+    def counted(line, wind, *args, **kwargs):
+        calls.append((wind, kwargs.get("follow", False)))
+        return settled(line, wind, *args, **kwargs)
+
+    monkeypatch.setattr(continuation, "settled_response", counted)
+    winds = [5.0, 5.5, 6.0]  # 0.5 m/s apart: the 3-mode bands share no mode
+    seeded: dict = {}
+    up = slowflow_sweep(drake, winds, 3, seeded=seeded)
+    down = slowflow_sweep(drake, winds[::-1], 3, seeded=seeded)[::-1]
+    assert calls == [(u, False) for u in winds]  # the falling sweep reused all three
+    assert [r.y_max_m for r in up] == [r.y_max_m for r in down]
+
+
 def test_carry_over_keeps_shared_modes() -> None:
     state = np.array([1, 2, 3, 4, 5, 6], dtype=complex)  # A on modes 10, 11, 12; then B
     out = carry_over(state, np.array([10, 11, 12]), np.array([11, 12, 13]))

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import sys
 
 from vivgym.cli.args import float_in, int_in, print_json
 from vivgym.errors import ConfigError
@@ -104,7 +105,8 @@ def _sweep(args: argparse.Namespace) -> int:
                           f"{args.wind_min:g}")
     line = _line(args)
     sweep = wind_sweep(line, args.wind_min, args.wind_max, args.points, modes=args.modes,
-                       models=not args.energy_balance_only, rom=args.rom)
+                       models=not args.energy_balance_only, rom=args.rom,
+                       progress=sys.stderr.isatty())
     if args.plot:
         plot_sweeps(Path(args.plot), {Path(args.config).stem: sweep}, line.diameter)
     if args.json:

@@ -19,9 +19,10 @@ def bench_multimode(*, batch_size: int = 256, periods: float = 200.0, modes: int
                     repeats: int = 3) -> dict[str, Any]:
     """Shedding periods per second of (a) today's single-mode Lawson ROM (paper Fig. 8, one
     absorber pair, batch float64) and (b) the ``modes``-mode ROM of Drake at 300 m and 3 m/s
-    (no damper; batch float64), and (c) the wall time of one settling of the ``modes``-mode
-    slow flow at 6 m/s from the seed of :mod:`vivgym.lines.simulate` (power-law damping
-    ratio fixed at its converged value)."""
+    (no damper; batch float64), and (c) the wall time of one steady state of the
+    ``modes``-mode slow flow at 5 m/s (a single-frequency state; power-law damping ratio
+    fixed at its converged value), from the seed of :mod:`vivgym.lines.simulate` and from
+    the state at 5 m/s for 5.05 m/s (a sweep's step: Newton)."""
     from vivgym.bench import BENCH_CONFIG
     from vivgym.config import load_parameter_set
     from vivgym.lines.config import load_line
@@ -49,11 +50,11 @@ def bench_multimode(*, batch_size: int = 256, periods: float = 200.0, modes: int
     many.advance(xm, 10)
     t_one = _best(lambda: one.advance(x1, steps), repeats)
     t_many = _best(lambda: many.advance(xm, steps), repeats)
-    steady_model = line_model(line, 6.0, modes, damping_ratio=8.9e-4)
+    steady_model = line_model(line, 5.0, modes, damping_ratio=6.7e-4)
     _, state = slowflow_response(steady_model)
     t_steady = _best(lambda: slowflow_response(steady_model), repeats)
     # along a sweep: the next wind's state by Newton from this one
-    next_model = line_model(line, 6.05, modes, damping_ratio=8.9e-4,
+    next_model = line_model(line, 5.05, modes, damping_ratio=6.7e-4,
                             numbers=steady_model.basis.modes)
     start = np.concatenate([state.a, state.b])
     t_follow = _best(lambda: slowflow_response(next_model, start, follow=True), repeats)

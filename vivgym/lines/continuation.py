@@ -11,6 +11,7 @@ both sides of the hysteresis. The first point starts from the seed of
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -18,6 +19,7 @@ from numpy.typing import NDArray
 
 from vivgym.lines.config import Line
 from vivgym.lines.simulate import LineResponse, settled_response
+from vivgym.physics.multimode.steady import SteadyState
 
 __all__ = ["carry_over", "slowflow_sweep", "sweep_rows"]
 
@@ -36,28 +38,41 @@ def carry_over(state: NDArray, modes_from: NDArray, modes_to: NDArray) -> NDArra
     return out
 
 
-def slowflow_sweep(line: Line, winds: NDArray, modes: int = 7, decays: float = 20.0
-                   ) -> list[LineResponse]:
+def slowflow_sweep(line: Line, winds: NDArray, modes: int = 7, decays: float = 40.0, *,
+                   seeded: dict[float, tuple[LineResponse, SteadyState]] | None = None,
+                   report: Callable[[int, float], None] | None = None) -> list[LineResponse]:
     """Steady responses along ``winds`` (in the given order: ascending for a rising wind),
     each started from the previous one (module docstring); where no stable branch is found,
-    at most ``decays`` decay times are integrated (the state reported as not steady)."""
+    at most ``decays`` decay times are integrated (the state reported as not steady).
+
+    A point whose band shares no mode with the last one's starts from the seed; ``seeded``
+    keeps those results by wind speed, so that a falling sweep given the rising sweep's
+    dictionary reuses them (they do not depend on the direction). Steps of less than the
+    wind that moves the shedding frequency by one mode (``D f_1/St``, 0.03 m/s on a 300 m
+    Drake span) follow a branch through the hysteresis; coarser ones start anew at each
+    point. ``report(i, U)``, if given, is called before each point.
+    """
+    from vivgym.lines.model import band_modes
+
+    seeded = {} if seeded is None else seeded
     out: list[LineResponse] = []
     state = None
     previous_modes = None
     zeta = None
-    for u in np.asarray(winds, dtype=float):
-        if state is None:
-            response, steady = settled_response(line, float(u), modes, decays=decays)
+    for i, u in enumerate(np.asarray(winds, dtype=float)):
+        if report is not None:
+            report(i, float(u))
+        new_modes = band_modes(line, float(u), modes)
+        start = None if state is None else carry_over(state, previous_modes, new_modes)
+        if start is None or not np.any(np.abs(start[modes:]) > 0.0):
+            if float(u) not in seeded:
+                seeded[float(u)] = settled_response(line, float(u), modes, decays=decays,
+                                                    numbers=new_modes)
+            response, steady = seeded[float(u)]
         else:
-            from vivgym.lines.model import band_modes
-
-            new_modes = band_modes(line, float(u), modes)
-            start = carry_over(state, previous_modes, new_modes)
-            if not np.any(np.abs(start[modes:]) > 0.0):
-                start = None  # the band moved on entirely: from the seed
-            response, steady = settled_response(line, float(u), modes, start,
-                                                follow=start is not None, damping_ratio=zeta,
-                                                decays=decays, numbers=new_modes)
+            response, steady = settled_response(line, float(u), modes, start, follow=True,
+                                                damping_ratio=zeta, decays=decays,
+                                                numbers=new_modes)
         state = np.concatenate([steady.a, steady.b])
         previous_modes = response.model.basis.modes
         zeta = response.model.damping_ratio

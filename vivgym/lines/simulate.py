@@ -94,10 +94,8 @@ class LineResponse:
 
 
 def _grid(model: LineModel) -> NDArray[np.float64]:
-    """The basis shapes on a grid of the span, 32 points per half wave of the highest mode:
-    ``(N, K)``."""
-    xi = np.linspace(0.0, 1.0, 32 * int(model.basis.modes[-1]) + 1)
-    return np.stack([shape(xi) for shape in model.basis.shapes], axis=-1)
+    """The basis shapes on a grid of the span (:attr:`MultiModeBasis.sampled`)."""
+    return model.basis.sampled
 
 
 def _antinode(model: LineModel, amplitudes: NDArray[np.complex128]) -> float:

@@ -10,6 +10,8 @@ flow's state there.
 
 from __future__ import annotations
 
+import sys
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -24,9 +26,12 @@ from vivgym.lines.simulate import LineResponse, rom_response, rom_state
 __all__ = ["plot_sweeps", "wind_sweep"]
 
 
-def _rom_rows(responses: list[LineResponse], decays: float) -> dict[str, list[Any]]:
+def _rom_rows(responses: list[LineResponse], decays: float,
+              report: Callable[[int, float], None] | None = None) -> dict[str, list[Any]]:
     rows: dict[str, list[Any]] = {}
-    for r in responses:
+    for i, r in enumerate(responses):
+        if report is not None:
+            report(i, r.model.wind_speed)
         rom, _ = rom_response(r.model, rom_state(r), decays=decays)
         for key, value in rom.summary().items():
             if key not in ("modes", "modal_antinode_m"):
@@ -35,10 +40,12 @@ def _rom_rows(responses: list[LineResponse], decays: float) -> dict[str, list[An
 
 
 def wind_sweep(line: Line, wind_min: float, wind_max: float, points: int = 25, *,
-               modes: int = 7, models: bool = True, rom: bool = False) -> dict[str, Any]:
+               modes: int = 7, models: bool = True, rom: bool = False,
+               progress: bool = False) -> dict[str, Any]:
     """The sweep over ``points`` wind speeds in ``[wind_min, wind_max]`` [m/s]: energy
     balance, and (``models``) the slow flow on ``modes`` modes rising and falling, and
-    (``rom``) the ROM from the rising sweep's states."""
+    (``rom``) the ROM from the rising sweep's states; ``progress`` writes the point being
+    computed on standard error."""
     if not 0.0 < wind_min <= wind_max:
         raise ValueError(f"wind: need 0 < wind_min <= wind_max, got {wind_min}, {wind_max}")
     winds = np.linspace(wind_min, wind_max, points)
@@ -56,13 +63,32 @@ def wind_sweep(line: Line, wind_min: float, wind_max: float, points: int = 25, *
         rows["stress_pa"].append(ebm["stress_pa"])
     out: dict[str, Any] = {"wind_speed": winds.tolist(), "energy_balance": rows}
     if models:
-        up = slowflow_sweep(line, winds, modes)
-        down = slowflow_sweep(line, winds[::-1], modes)[::-1]
+        seeded: dict = {}
+        up = slowflow_sweep(line, winds, modes, seeded=seeded,
+                            report=_reporter("slow flow, rising wind", points, progress))
+        down = slowflow_sweep(line, winds[::-1], modes, seeded=seeded,
+                              report=_reporter("slow flow, falling wind", points,
+                                               progress))[::-1]
         out["slowflow_rising"] = sweep_rows(up)
         out["slowflow_falling"] = sweep_rows(down)
         if rom:
-            out["rom"] = _rom_rows(up, decays=20.0)
+            out["rom"] = _rom_rows(up, decays=20.0,
+                                   report=_reporter("ROM", points, progress))
+        if progress:
+            print(file=sys.stderr)
     return out
+
+
+def _reporter(label: str, total: int, on: bool) -> Callable[[int, float], None] | None:
+    """A ``report(i, U)`` that rewrites one line of standard error (``None`` when off)."""
+    if not on:
+        return None
+
+    def report(i: int, u: float) -> None:
+        print(f"\r{label}: {u:.3f} m/s ({i + 1}/{total})        ", end="", file=sys.stderr,
+              flush=True)
+
+    return report
 
 
 _STYLES = {"energy_balance": ("energy balance", "-", "o"),

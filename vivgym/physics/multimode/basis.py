@@ -24,7 +24,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cached_property, lru_cache
 
 import numpy as np
 from numpy.typing import NDArray
@@ -68,6 +68,13 @@ class MultiModeBasis:
     def size(self) -> int:
         """Number of modes ``K``."""
         return len(self.modes)
+
+    @cached_property
+    def sampled(self) -> NDArray[np.float64]:
+        """The shapes on a uniform grid of the span, 32 points per half wave of the highest
+        mode (``(N, K)``, made once): where amplitudes over the span are read."""
+        xi = np.linspace(0.0, 1.0, 32 * int(self.modes[-1]) + 1)
+        return np.stack([shape(xi) for shape in self.shapes], axis=-1)
 
     def displacement(self, xi: NDArray, y: NDArray) -> NDArray[np.float64]:
         """``w(ξ) = Σ_j Y_j(ξ) y_j`` for modal coordinates ``y`` of shape ``(..., K)``."""

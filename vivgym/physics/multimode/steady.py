@@ -169,8 +169,8 @@ class SteadyState:
         """``max_x |Σ_j Y_j(x) A_j|`` for a relative equilibrium; ``max_x Σ_j |Y_j(x)||A_j|``
         otherwise (modes at different frequencies pass through every relative phase).
         ``shape``: the modes on a grid of the span, ``(N, K)``."""
-        if self.coherent:
-            return float(np.max(np.abs(shape @ self.a)))
+        if self.coherent:  # real and imaginary parts apart: no complex copy of ``shape``
+            return float(np.max(np.hypot(shape @ self.a.real, shape @ self.a.imag)))
         return float(np.max(np.abs(shape) @ np.abs(self.a)))
 
 
@@ -288,11 +288,13 @@ def steady_state(model: SlowFlowModel, z0: NDArray, *, follow: bool = False,
     peak = np.abs(z)
     while t < max_time:
         peak = np.zeros(len(z))
-        z, h = settle(model, z, window, h, peak)
-        t += window
-        root, nu, ok, stable = relative_equilibrium(model, z)
-        if ok and stable and np.linalg.norm(np.abs(root) - np.abs(z)) < 0.1 * np.linalg.norm(z):
-            return SteadyState(root[:K], root[K:], nu, True, True, t)
+        for _ in range(_NEWTON_TRIES):  # Newton a few times a window: a transient that
+            z, h = settle(model, z, window / _NEWTON_TRIES, h, peak)  # nears a stable root
+            t += window / _NEWTON_TRIES  # ends there
+            root, nu, ok, stable = relative_equilibrium(model, z)
+            if ok and stable and (np.linalg.norm(np.abs(root) - np.abs(z))
+                                  < 0.1 * np.linalg.norm(z)):
+                return SteadyState(root[:K], root[K:], nu, True, True, t)
         change = np.linalg.norm(peak - previous) / max(np.linalg.norm(peak), 1e-300)
         # retuned once the transient is over (within 10 % of the last window)
         same = retune is None or change > 0.1 or (new := retune(model, z, peak)) is model
@@ -302,6 +304,10 @@ def steady_state(model: SlowFlowModel, z0: NDArray, *, follow: bool = False,
             model, args = new, new.arrays()
         previous = peak
     return _peaks(z, peak, args, t, False)
+
+
+_NEWTON_TRIES = 4
+"""Newton attempts per window of :func:`steady_state`'s integration."""
 
 
 def _peaks(z: NDArray, peak: NDArray, args: tuple, t: float, steady: bool) -> SteadyState:
