@@ -120,6 +120,19 @@ def test_a_coarse_sweep_computes_each_seeded_point_once(drake, monkeypatch) -> N
     assert [r.y_max_m for r in up] == [r.y_max_m for r in down]
 
 
+def test_seeded_points_are_the_same_in_parallel(drake) -> None:
+    from vivgym.lines.continuation import seeded_points
+
+    # 5.5 and 5.51 share modes, but the rising wind jumps to 5.5 from 5.0 and the falling
+    # wind to 5.51 from 6.0: every point starts from the seed in one direction or the other
+    winds = [5.0, 5.5, 5.51, 6.0]
+    one = seeded_points(drake, winds, 3, workers=1)
+    two = seeded_points(drake, winds, 3, workers=2)
+    assert sorted(one) == sorted(two) == [5.0, 5.5, 5.51, 6.0]
+    assert all(one[u][0].y_max_m == two[u][0].y_max_m for u in one)
+    assert sorted(seeded_points(drake, [5.0, 5.01, 5.02], 3)) == [5.0, 5.02]  # the ends
+
+
 def test_carry_over_keeps_shared_modes() -> None:
     state = np.array([1, 2, 3, 4, 5, 6], dtype=complex)  # A on modes 10, 11, 12; then B
     out = carry_over(state, np.array([10, 11, 12]), np.array([11, 12, 13]))

@@ -95,6 +95,16 @@ def _simulate(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cores() -> int:
+    """The cores this process may run on."""
+    import os
+
+    try:
+        return max(1, min(64, len(os.sched_getaffinity(0))))
+    except AttributeError:  # not on Linux
+        return max(1, min(64, os.cpu_count() or 1))
+
+
 def _sweep(args: argparse.Namespace) -> int:
     from pathlib import Path
 
@@ -106,7 +116,7 @@ def _sweep(args: argparse.Namespace) -> int:
     line = _line(args)
     sweep = wind_sweep(line, args.wind_min, args.wind_max, args.points, modes=args.modes,
                        models=not args.energy_balance_only, rom=args.rom,
-                       progress=sys.stderr.isatty())
+                       progress=sys.stderr.isatty(), workers=args.workers)
     if args.plot:
         plot_sweeps(Path(args.plot), {Path(args.config).stem: sweep}, line.diameter)
     if args.json:
@@ -182,7 +192,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--rom", action="store_true",
                    help="add the ROM at each point, started from the rising sweep's state")
     p.add_argument("--energy-balance-only", action="store_true",
-                   help="skip the dynamic models (seconds instead of minutes)")
+                   help="skip the dynamic models (milliseconds instead of seconds)")
+    p.add_argument("--workers", type=int_in(1, 64), default=_cores(),
+                   help="processes for the points the slow flow starts from rest, 1 to 64 "
+                        f"(default {_cores()}: this machine's cores)")
     p.add_argument("--plot", default=None, help="write a PNG of amplitude and stress here")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(run=_sweep)

@@ -21,7 +21,7 @@ from vivgym.lines.config import Line
 from vivgym.lines.simulate import LineResponse, settled_response
 from vivgym.physics.multimode.steady import SteadyState
 
-__all__ = ["carry_over", "slowflow_sweep", "sweep_rows"]
+__all__ = ["carry_over", "seeded_points", "slowflow_sweep", "sweep_rows"]
 
 
 def carry_over(state: NDArray, modes_from: NDArray, modes_to: NDArray) -> NDArray:
@@ -36,6 +36,46 @@ def carry_over(state: NDArray, modes_from: NDArray, modes_to: NDArray) -> NDArra
             out[j] = state[i]
             out[K_to + j] = state[K_from + i]
     return out
+
+
+def _starts_anew(line: Line, winds: NDArray, modes: int) -> list[float]:
+    """The winds at which a sweep in either direction starts from the seed: the ends, and
+    every point whose band shares no mode with a neighbour's."""
+    from vivgym.lines.model import band_modes
+
+    bands = [set(band_modes(line, float(u), modes).tolist()) for u in winds]
+    out = []
+    for i, u in enumerate(winds):
+        alone = [j for j in (i - 1, i + 1) if 0 <= j < len(winds) and not bands[i] & bands[j]]
+        if i in (0, len(winds) - 1) or alone:
+            out.append(float(u))
+    return out
+
+
+def _seeded_point(job: tuple[Line, float, int, float]) -> tuple[LineResponse, SteadyState]:
+    line, u, modes, decays = job
+    from vivgym.lines.model import band_modes
+
+    return settled_response(line, u, modes, decays=decays,
+                            numbers=band_modes(line, u, modes))
+
+
+def seeded_points(line: Line, winds: NDArray, modes: int = 7, decays: float = 40.0,
+                  workers: int = 1) -> dict[float, tuple[LineResponse, SteadyState]]:
+    """The points of a sweep over ``winds`` that start from the seed (in either direction),
+    computed ``workers`` at a time in forked processes (where the platform forks; else one
+    at a time): the ``seeded`` dictionary of :func:`slowflow_sweep`. Each point is computed
+    as it would be alone, so the result does not depend on ``workers``."""
+    import multiprocessing
+
+    jobs = [(line, u, modes, decays) for u in _starts_anew(line, np.asarray(winds), modes)]
+    if workers > 1 and len(jobs) > 1 and "fork" in multiprocessing.get_all_start_methods():
+        context = multiprocessing.get_context("fork")
+        with context.Pool(min(workers, len(jobs))) as pool:
+            results = pool.map(_seeded_point, jobs, chunksize=1)
+    else:
+        results = [_seeded_point(job) for job in jobs]
+    return {job[1]: result for job, result in zip(jobs, results, strict=True)}
 
 
 def slowflow_sweep(line: Line, winds: NDArray, modes: int = 7, decays: float = 40.0, *,

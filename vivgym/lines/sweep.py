@@ -18,7 +18,7 @@ from typing import Any
 import numpy as np
 
 from vivgym.lines.config import Line
-from vivgym.lines.continuation import slowflow_sweep, sweep_rows
+from vivgym.lines.continuation import seeded_points, slowflow_sweep, sweep_rows
 from vivgym.lines.energy_balance import energy_balance
 from vivgym.lines.modes import lock_in
 from vivgym.lines.simulate import LineResponse, rom_response, rom_state
@@ -41,11 +41,12 @@ def _rom_rows(responses: list[LineResponse], decays: float,
 
 def wind_sweep(line: Line, wind_min: float, wind_max: float, points: int = 25, *,
                modes: int = 7, models: bool = True, rom: bool = False,
-               progress: bool = False) -> dict[str, Any]:
+               progress: bool = False, workers: int = 1) -> dict[str, Any]:
     """The sweep over ``points`` wind speeds in ``[wind_min, wind_max]`` [m/s]: energy
     balance, and (``models``) the slow flow on ``modes`` modes rising and falling, and
     (``rom``) the ROM from the rising sweep's states; ``progress`` writes the point being
-    computed on standard error."""
+    computed on standard error. The points the sweeps start from the seed are computed
+    ``workers`` at a time (:func:`~vivgym.lines.continuation.seeded_points`)."""
     if not 0.0 < wind_min <= wind_max:
         raise ValueError(f"wind: need 0 < wind_min <= wind_max, got {wind_min}, {wind_max}")
     winds = np.linspace(wind_min, wind_max, points)
@@ -63,7 +64,10 @@ def wind_sweep(line: Line, wind_min: float, wind_max: float, points: int = 25, *
         rows["stress_pa"].append(ebm["stress_pa"])
     out: dict[str, Any] = {"wind_speed": winds.tolist(), "energy_balance": rows}
     if models:
-        seeded: dict = {}
+        if progress:
+            print(f"slow flow: the points that start from rest, {workers} at a time ...",
+                  end="", file=sys.stderr, flush=True)
+        seeded = seeded_points(line, winds, modes, workers=workers)
         up = slowflow_sweep(line, winds, modes, seeded=seeded,
                             report=_reporter("slow flow, rising wind", points, progress))
         down = slowflow_sweep(line, winds[::-1], modes, seeded=seeded,
