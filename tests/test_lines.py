@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 
@@ -349,3 +350,55 @@ def test_cli_simulate_json_locks_in_near_the_lockin_mode(capsys: pytest.CaptureF
     assert abs(out["dominant_mode"] - lock["mode"]) <= 1
     assert out["steady"] and 0.03 < out["y_max_over_d"] < 1.0
     assert out["frequency_hz"] == pytest.approx(lock["shedding_hz"], rel=0.02)
+
+
+@pytest.mark.parametrize("mode", [40, 41, 42, 127, 128, 129, 130, 131])
+def test_wave_impedance_clamp_motion_is_the_exact_coupled_modes(mode: int) -> None:
+    """With undamped branches the clamp's motion over the antinode of the reflected wave
+    (a taut string with the damper's dynamic stiffness) is that of the exact coupled mode
+    (bending included: within 3 %), around both branch resonances (9 and 28 Hz), where the
+    undisturbed standing wave is out by up to 2000 times."""
+    from vivgym.lines.dampers import Branch, Damper, model_absorbers
+    from vivgym.lines.energy_balance import clamp_motion
+    from vivgym.lines.modes import tension_parameter, time_scale
+    from vivgym.physics.modes import mode_shape, natural_frequencies
+
+    line = load_line("drake_300m_damper")
+    d = line.dampers[0]
+    undamped = Damper(d.position, d.clamp_mass,
+                      tuple(Branch(b.mass, b.frequency, 0.0) for b in d.branches))
+    line = dataclasses.replace(line, dampers=(undamped,))
+    absorbers = model_absorbers(line.dampers, line.span, line.mass, line.ei)
+    s = tension_parameter(line)
+    omega = natural_frequencies(s, absorbers, mode)[-1]
+    shape = mode_shape(omega, s, absorbers)
+    xi = np.linspace(0.0, 1.0, 40 * mode + 1)
+    exact = abs(shape(np.array([d.position / line.span]))[0]) / np.max(np.abs(shape(xi)))
+    frequency = omega / (2 * math.pi * time_scale(line))
+    assert clamp_motion(line, undamped, 1.0, frequency, "wave_impedance") == pytest.approx(
+        exact, rel=0.03)
+
+
+def test_wave_impedance_clamp_motion_without_a_damper_is_the_standing_wave() -> None:
+    from vivgym.lines.dampers import Branch, Damper
+    from vivgym.lines.energy_balance import clamp_motion
+
+    line = load_line("drake_300m")
+    feather = Damper(1.2, 1e-9, (Branch(1e-9, 9.0, 0.1),))
+    for f in (7.1, 21.3, 49.7):
+        wave = clamp_motion(line, feather, 0.01, f)
+        assert clamp_motion(line, feather, 0.01, f, "wave_impedance") == pytest.approx(
+            wave, rel=1e-6)
+    with pytest.raises(ValueError, match="clamp"):
+        clamp_motion(line, feather, 0.01, 7.1, "reflected")
+
+
+def test_sweep_of_a_damped_line_has_both_energy_balances(capsys) -> None:
+    main(["line", "sweep", "drake_300m_damper", "--wind-min", "3", "--wind-max", "4",
+          "--points", "3", "--energy-balance-only", "--json"])
+    out = json.loads(capsys.readouterr().out)
+    standing, reflected = out["energy_balance"], out["energy_balance_wave_impedance"]
+    assert len(reflected["y_max_m"]) == 3
+    # at 4 m/s the 28 Hz branch resonates: the reflected wave moves its clamp less, so the
+    # damper does less
+    assert reflected["y_max_m"][-1] > 2 * standing["y_max_m"][-1]

@@ -60,10 +60,10 @@ def _ebm(args: argparse.Namespace) -> int:
     from vivgym.lines.energy_balance import energy_balance
 
     line = _line(args)
-    result = energy_balance(line)
+    result = energy_balance(line, clamp=args.clamp)
     if args.json:
         print_json({k: result[k] for k in ("y_max_m", "yb_m", "stress_pa", "frequency_hz")}
-                   | {"wind_speed": line.wind_speed}, indent=2)
+                   | {"wind_speed": line.wind_speed, "clamp": args.clamp}, indent=2)
         return 0
     stress = result["stress_pa"]
     print(f"{args.config}: energy balance at {line.wind_speed:g} m/s "
@@ -95,6 +95,11 @@ def _simulate(args: argparse.Namespace) -> int:
     return 0
 
 
+_LABELS = {"energy_balance_wave_impedance": "EBM, clamp by Z", "slowflow_rising":
+           "slow flow, rising", "slowflow_falling": "slow flow, falling", "rom": "ROM"}
+"""Column headings of ``vivgym line sweep``'s table."""
+
+
 def _cores() -> int:
     """The cores this process may run on."""
     import os
@@ -123,15 +128,18 @@ def _sweep(args: argparse.Namespace) -> int:
         print_json(sweep, indent=2)
         return 0
     rows = sweep["energy_balance"]
-    methods = [k for k in ("slowflow_rising", "slowflow_falling", "rom") if k in sweep]
+    methods = [k for k in ("energy_balance_wave_impedance", "slowflow_rising",
+                           "slowflow_falling", "rom") if k in sweep]
     print(f"{args.config}: amplitude against wind speed (y_max/D; energy balance"
-          + "".join(f", {k}" for k in methods) + "; mode: lock-in / dominant)")
+          + "".join(f", {_LABELS[k]}" for k in methods) + "; mode: lock-in / dominant)")
     print(f"{'U [m/s]':>8} {'mode':>5} {'f_s [Hz]':>9} {'EBM y/D':>8} {'σ_a [MPa]':>10}"
-          + "".join(f" {k[:16]:>18}" for k in methods))
+          + "".join(f" {_LABELS[k]:>18}" for k in methods))
     for i, u in enumerate(sweep["wind_speed"]):
         stress = rows["stress_pa"][i]
-        cells = "".join(f" {sweep[k]['y_max_over_d'][i]:>10.4f} ({sweep[k]['dominant_mode'][i]:>4})"
-                        + ("  " if sweep[k]["steady"][i] else " ~") for k in methods)
+        cells = "".join(f" {sweep[k]['y_max_over_d'][i]:>10.4f}"
+                        + (f" ({sweep[k]['dominant_mode'][i]:>4})"
+                           + ("  " if sweep[k]["steady"][i] else " ~")
+                           if "dominant_mode" in sweep[k] else " " * 9) for k in methods)
         print(f"{u:>8.3f} {rows['mode'][i]:>5} {rows['shedding_hz'][i]:>9.3f} "
               f"{rows['y_max_over_d'][i]:>8.4f} "
               f"{'' if stress is None else f'{stress / 1e6:>10.3f}'}" + cells)
@@ -167,6 +175,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--wind", type=float_in(low, high), default=None,
                    help=f"wind speed in m/s, {low:g} to {high:g} (default: the file's)")
     p.add_argument("--json", action="store_true", help="print JSON")
+    p.add_argument("--clamp", choices=("standing_wave", "wave_impedance"),
+                   default="standing_wave",
+                   help="a damper's clamp moves with the undisturbed standing wave (default, "
+                        "the usual form) or as the wave it reflects makes it")
     p.set_defaults(run=_ebm)
     p = actions.add_parser("simulate", help="steady vibration by the multi-mode slow flow or ROM")
     p.add_argument("config", help="line file")

@@ -13,8 +13,19 @@ At the shedding frequency ``f = St U / D`` the conductor vibrates at the amplitu
   IEEE Trans. Power Delivery 7(3), 1992) and ``k = D[mm]/sqrt(m[kg/m]·RTS[kN])`` by default.
 
 - each damper's dissipation ``½ ω X² Im S(ω)`` (:func:`vivgym.lines.dampers.damper_power`,
-  ``S`` its dynamic stiffness) with its clamp moving ``X = y |sin k x_d|`` on the standing
-  wave of wavenumber ``k = 2π f sqrt(m/H)``, spread over the span (``/L``).
+  ``S`` its dynamic stiffness), spread over the span (``/L``), with its clamp moving
+  (:func:`clamp_motion`) either ``X = y |sin k x_d|`` on the undisturbed standing wave of
+  wavenumber ``k = 2π f sqrt(m/H)`` (``"standing_wave"``, the usual form), or as the wave
+  reflected by the damper makes it (``"wave_impedance"``): with the conductor a taut string,
+  ``W = a sin kx`` between the fixed end and the damper and ``B e^{ik(x−x_d)} +
+  C e^{−ik(x−x_d)}`` beyond, continuity and the force jump ``H[W'] = S X`` give
+  ``B, C = X (1 ∓ iq)/2``, ``q = S/Z₀ + cot k x_d``, ``Z₀ = ω sqrt(Hm)`` the conductor's
+  wave impedance, and the antinode ``y = |B| + |C|``::
+
+      X = 2y / (|1 − iq| + |1 + iq|)
+
+  ``S → 0`` gives back ``y |sin k x_d|``; a branch at resonance, ``|S| ≫ Z₀``, pins the
+  clamp (``X ≈ y Z₀/|S|``), which the dynamic models show (docs/lines.md §10).
 
 The root is bracketed on ``0 < y ≤ 1.05 D``, where ``fnc`` has fallen below zero.
 """
@@ -27,12 +38,12 @@ from typing import Any
 import scipy.optimize
 
 from vivgym.lines.config import Line
-from vivgym.lines.dampers import damper_power
+from vivgym.lines.dampers import Damper, damper_power, dynamic_stiffness
 from vivgym.lines.modes import shedding_frequency
 from vivgym.lines.stress import bending_amplitude, clamp_stress, poffenberger_swart
 
-__all__ = ["CIGRE_FNC", "dampers_power", "energy_balance", "reduced_wind_power",
-           "self_damping_power", "wind_power"]
+__all__ = ["CIGRE_FNC", "CLAMP_MOTIONS", "clamp_motion", "dampers_power", "energy_balance",
+           "reduced_wind_power", "self_damping_power", "wind_power"]
 
 CIGRE_FNC = (-99.73, 101.62, 0.1627, 0.2256)
 """Coefficients of ``x³, x², x, 1`` of the CIGRE reduced power curve ``fnc(x)``."""
@@ -55,16 +66,38 @@ def self_damping_power(line: Line, y: float, frequency: float) -> float:
     return k * y**l_ * frequency**m / (line.tension * 1e-3) ** n
 
 
-def dampers_power(line: Line, y: float, frequency: float) -> float:
+CLAMP_MOTIONS = ("standing_wave", "wave_impedance")
+"""How :func:`clamp_motion` moves a damper's clamp (module docstring)."""
+
+
+def clamp_motion(line: Line, damper: Damper, y: float, frequency: float,
+                 clamp: str = "standing_wave") -> float:
+    """The clamp's amplitude ``X`` [m] of ``damper`` when the span vibrates at antinode
+    amplitude ``y`` [m] and ``frequency`` [Hz] (module docstring for ``clamp``)."""
+    if clamp not in CLAMP_MOTIONS:
+        raise ValueError(f"clamp: must be one of {', '.join(CLAMP_MOTIONS)}, got {clamp!r}")
+    omega = 2.0 * math.pi * frequency
+    k = omega * math.sqrt(line.mass / line.tension)
+    sine = math.sin(k * damper.position)
+    if clamp == "standing_wave":
+        return y * abs(sine)
+    q = dynamic_stiffness(damper, frequency) / (omega * math.sqrt(line.tension * line.mass))
+    q += math.cos(k * damper.position) / sine
+    return 2.0 * y / (abs(1.0 - 1j * q) + abs(1.0 + 1j * q))
+
+
+def dampers_power(line: Line, y: float, frequency: float, clamp: str = "standing_wave"
+                  ) -> float:
     """The dampers' dissipation per metre of span [W/m] at antinode amplitude ``y``."""
-    k = 2.0 * math.pi * frequency * math.sqrt(line.mass / line.tension)
-    return sum(damper_power(d, frequency, y * abs(math.sin(k * d.position)))
+    return sum(damper_power(d, frequency, clamp_motion(line, d, y, frequency, clamp))
                for d in line.dampers) / line.span
 
 
-def energy_balance(line: Line, wind_speed: float | None = None) -> dict[str, Any]:
+def energy_balance(line: Line, wind_speed: float | None = None,
+                   clamp: str = "standing_wave") -> dict[str, Any]:
     """The steady amplitude where the wind's power and the dissipation (self-damping and
-    dampers) balance, with its bending.
+    dampers, their clamps moving as ``clamp`` says: :func:`clamp_motion`) balance, with its
+    bending.
 
     Returns
     -------
@@ -77,7 +110,7 @@ def energy_balance(line: Line, wind_speed: float | None = None) -> dict[str, Any
 
     def residual(y: float) -> float:
         return (wind_power(line, y, f) - self_damping_power(line, y, f)
-                - dampers_power(line, y, f))
+                - dampers_power(line, y, f, clamp))
 
     top = 1.05 * line.diameter
     tiny = 1e-9 * line.diameter
@@ -90,6 +123,6 @@ def energy_balance(line: Line, wind_speed: float | None = None) -> dict[str, Any
         stress = poffenberger_swart(yb, line.tension, line.ei, line.wire_diameter,
                                     line.wire_modulus)
     return {"y_max_m": y, "frequency_hz": f, "yb_m": yb, "stress_pa": stress,
-            "wind_power_w_per_m": wind_power(line, y, f),
+            "wind_power_w_per_m": wind_power(line, y, f), "clamp": clamp,
             "clamp_stress_pa": None if line.wire_diameter is None else clamp_stress(
                 y, f, line.mass, line.ei, line.wire_diameter, line.wire_modulus)}

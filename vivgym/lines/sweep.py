@@ -43,26 +43,35 @@ def wind_sweep(line: Line, wind_min: float, wind_max: float, points: int = 25, *
                modes: int = 7, models: bool = True, rom: bool = False,
                progress: bool = False, workers: int = 1) -> dict[str, Any]:
     """The sweep over ``points`` wind speeds in ``[wind_min, wind_max]`` [m/s]: energy
-    balance, and (``models``) the slow flow on ``modes`` modes rising and falling, and
-    (``rom``) the ROM from the rising sweep's states; ``progress`` writes the point being
-    computed on standard error. The points the sweeps start from the seed are computed
-    ``workers`` at a time (:func:`~vivgym.lines.continuation.seeded_points`)."""
+    balance (for a line with dampers also with their clamps moved by the wave they reflect,
+    :func:`~vivgym.lines.energy_balance.clamp_motion`), and (``models``) the slow flow on
+    ``modes`` modes rising and falling, and (``rom``) the ROM from the rising sweep's
+    states; ``progress`` writes the point being computed on standard error. The points the
+    sweeps start from the seed are computed ``workers`` at a time
+    (:func:`~vivgym.lines.continuation.seeded_points`)."""
     if not 0.0 < wind_min <= wind_max:
         raise ValueError(f"wind: need 0 < wind_min <= wind_max, got {wind_min}, {wind_max}")
     winds = np.linspace(wind_min, wind_max, points)
     rows = {"mode": [], "mode_frequency_hz": [], "shedding_hz": [], "y_max_m": [],
             "y_max_over_d": [], "yb_m": [], "stress_pa": []}
+    reflected: dict[str, list[Any]] = {"y_max_m": [], "y_max_over_d": [], "yb_m": [],
+                                       "stress_pa": []}
     for u in winds:
         lock = lock_in(line, float(u))
-        ebm = energy_balance(line, float(u))
         rows["mode"].append(lock["mode"])
         rows["mode_frequency_hz"].append(lock["frequency_hz"])
         rows["shedding_hz"].append(lock["shedding_hz"])
-        rows["y_max_m"].append(ebm["y_max_m"])
-        rows["y_max_over_d"].append(ebm["y_max_m"] / line.diameter)
-        rows["yb_m"].append(ebm["yb_m"])
-        rows["stress_pa"].append(ebm["stress_pa"])
+        for clamp, into in (("standing_wave", rows), ("wave_impedance", reflected)):
+            if clamp == "wave_impedance" and not line.dampers:
+                continue
+            ebm = energy_balance(line, float(u), clamp=clamp)
+            into["y_max_m"].append(ebm["y_max_m"])
+            into["y_max_over_d"].append(ebm["y_max_m"] / line.diameter)
+            into["yb_m"].append(ebm["yb_m"])
+            into["stress_pa"].append(ebm["stress_pa"])
     out: dict[str, Any] = {"wind_speed": winds.tolist(), "energy_balance": rows}
+    if line.dampers:  # the dampers' clamps as the wave they reflect moves them
+        out["energy_balance_wave_impedance"] = reflected
     if models:
         if progress:
             print(f"slow flow: the points that start from rest, {workers} at a time ...",
@@ -96,6 +105,8 @@ def _reporter(label: str, total: int, on: bool) -> Callable[[int, float], None] 
 
 
 _STYLES = {"energy_balance": ("energy balance", "-", "o"),
+           "energy_balance_wave_impedance": ("energy balance, clamp by wave impedance", "-.",
+                                             "x"),
            "slowflow_rising": ("slow flow, rising wind", "--", "^"),
            "slowflow_falling": ("slow flow, falling wind", ":", "v"),
            "rom": ("ROM", "", "s")}
