@@ -222,7 +222,9 @@ def test_model_absorbers_have_the_dampers_dynamic_stiffness(frequency: float) ->
 def test_a_resonating_damper_pins_the_conductor() -> None:
     """At 4 m/s the damper's 28 Hz branch resonates with the shedding: its dynamic stiffness
     exceeds the conductor's wave impedance ω sqrt(Hm), and the clamp moves far less than the
-    undisturbed standing wave y |sin k x_d| the energy balance assumes."""
+    undisturbed standing wave y |sin k x_d| the energy balance assumes (on 3 modes, far
+    narrower than the branch's half-power width, as little as in the undamped modes:
+    docs/lines.md §10)."""
     from vivgym.lines.dampers import dynamic_stiffness
     from vivgym.lines.simulate import settled_response
 
@@ -246,3 +248,29 @@ def test_with_damping_ratio_is_the_model_built_with_it(drake) -> None:
     # equal to round-off (the off-diagonal overlaps are 1e-35 either way)
     assert np.allclose(changed.params.vector, built.params.vector, rtol=1e-12, atol=1e-20)
     assert changed.damping_ratio == 4e-4
+
+
+@pytest.mark.slow
+def test_a_band_over_the_branch_width_moves_the_clamp_as_the_reflected_wave() -> None:
+    """At 1.25 m/s the 9 Hz branch resonates (half-power width ±0.9 Hz, ±4 modes). On 7
+    modes the slow flow's clamp barely moves (the undamped modes' near-node); on 11, which
+    span the width, it moves as the wave the damped damper reflects (energy balance's
+    ``wave_impedance`` clamp), and the amplitude falls by two orders."""
+    from vivgym.lines.energy_balance import clamp_motion
+    from vivgym.lines.simulate import settled_response
+
+    line = load_line("drake_300m_damper")
+    damper = line.dampers[0]
+    xi = np.array([damper.position / line.span])
+    out = {}
+    for K in (7, 11):
+        response, state = settled_response(line, 1.25, K)
+        assert state.steady and state.coherent
+        clamp = 2 * abs(sum(shape(xi)[0] * a for shape, a in
+                            zip(response.model.basis.shapes, response.y, strict=True)))
+        out[K] = (response.y_max_m, clamp * line.diameter / response.y_max_m,
+                  response.frequency_hz)
+    reflected = clamp_motion(line, damper, 1.0, out[11][2], "wave_impedance")
+    assert out[7][1] < 0.2 * reflected
+    assert out[11][1] == pytest.approx(reflected, rel=0.2)
+    assert out[11][0] < 0.02 * out[7][0]

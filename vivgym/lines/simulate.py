@@ -127,7 +127,7 @@ def slowflow_response(model: LineModel, start: NDArray | None = None, *, follow:
     last model."""
     flow = line_slow_flow(model)
     z0 = np.concatenate(_seed(model)) if start is None else np.asarray(start, dtype=complex)
-    slowest = float(np.min(flow.decay_rates))
+    slowest = flow.slowest_decay_rate
     current = {"model": model, "flow": flow}
 
     def flow_retune(f: SlowFlowModel, z: NDArray, peak: NDArray) -> SlowFlowModel:

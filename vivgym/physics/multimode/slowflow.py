@@ -112,6 +112,13 @@ class SlowFlowModel:
         return np.diag(self.linear).real.copy()
 
     @property
+    def slowest_decay_rate(self) -> float:
+        """The smallest real part of ``Λ``'s eigenvalues: the slowest linear decay of the
+        cable (``min Re Λ_jj`` when ``Λ`` is diagonal; with dampers, ``M⁻¹`` couples the modes
+        and a diagonal entry can even be negative while every eigenvalue decays)."""
+        return float(np.min(np.linalg.eigvals(self.linear).real))
+
+    @property
     def detuning(self) -> NDArray[np.float64]:
         """``Im Λ_jj``: each mode's detuning from ``ω̄_s`` (``Δ_j`` of the modal form)."""
         return np.diag(self.linear).imag.copy()

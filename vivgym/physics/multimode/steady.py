@@ -270,7 +270,7 @@ def steady_state(model: SlowFlowModel, z0: NDArray, *, follow: bool = False,
     """
     K = model.modes
     args = model.arrays()
-    decay = float(np.min(model.decay_rates))
+    decay = model.slowest_decay_rate
     max_time = 200.0 / decay if max_time is None else float(max_time)
     z = np.asarray(z0, dtype=np.complex128)
     if follow:
