@@ -117,7 +117,7 @@ def plot_sweeps(path: Path, sweeps: dict[str, dict[str, Any]], diameter: float) 
     from vivgym.plotting import pyplot
 
     plt = pyplot()
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    fig, axes = plt.subplots(1, 2, figsize=(11, 5.2))
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     for c, (label, sweep) in enumerate(sweeps.items()):
         u = sweep["wind_speed"]
@@ -136,9 +136,11 @@ def plot_sweeps(path: Path, sweeps: dict[str, dict[str, Any]], diameter: float) 
     for ax in axes:
         ax.set_xlabel("wind speed U [m/s]")
         ax.grid(True, which="both", alpha=0.3)
-    axes[0].legend(fontsize=7)
+    handles, labels = axes[0].get_legend_handles_labels()
+    legend_rows = -(-len(labels) // 3)
+    fig.legend(handles, labels, loc="lower center", ncol=3, fontsize=7, frameon=False)
     fig.suptitle(f"aeolian vibration against wind (D = {1e3 * diameter:.2f} mm)", fontsize=10)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0.0, 0.045 * legend_rows, 1.0, 1.0))
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return path
