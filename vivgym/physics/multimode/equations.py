@@ -27,25 +27,32 @@ from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numba
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from vivgym.params import System
+from vivgym.physics.linalg import sparse_row_dot, sparse_row_triple, sparse_rows
 from vivgym.physics.multimode.basis import MultiModeBasis
 
 __all__ = [
     "MultiModeParameters",
+    "cubic_pattern",
     "cubic_terms",
+    "dense_pattern",
     "energy",
     "linear_matrix",
     "linear_terms",
     "multimode_parameters",
+    "pair_products",
     "parameter_layout",
     "rhs",
     "state_size",
     "system_parameters",
+    "with_zero_row",
+    "work_size",
 ]
 
 
@@ -253,33 +260,101 @@ def linear_terms(x: NDArray, p: NDArray, out: NDArray, columns: int, K: int, n: 
                                       + p[4, b] * out[2 * i + 1, b])
 
 
+def cubic_pattern(params: ArrayLike, K: int, n: int) -> tuple[NDArray[np.int64], ...]:
+    """Index tables of the cubic terms' coefficients that are not exact zeros anywhere in a
+    batch: what :func:`cubic_terms` sums (:func:`vivgym.physics.linalg.sparse_rows`).
+
+    Parameters
+    ----------
+    params : array_like, shape (B, P) or (P,)
+        Parameter vectors (:func:`parameter_layout`); an entry is kept where any is nonzero, so
+        all-ones vectors give the dense tables.
+    K, n : int
+        Modes and absorbers.
+
+    Returns
+    -------
+    tuple of ndarray
+        ``(slope_at, slope_rows, stretch_at, stretch_rows, wake_at, wake_rows)``:
+        coefficient rows of ``S`` and ``M⁻¹S`` (``y_j`` rows ``2j``) per mode ``i``, and of the
+        wake tensor ``(B⁻¹W)_{i m (jk)}`` with its rows (pair ``jk`` of
+        :func:`pair_products`, ``q̇_m`` at ``2K + 2m + 1``). Padding points at row ``P``,
+        which the caller appends as zeros (:func:`with_zero_row`).
+    """
+    params = np.atleast_2d(np.asarray(params, dtype=float))
+    lay = parameter_layout(K, n)
+    kept = np.any(params != 0.0, axis=0)
+    zero = params.shape[1]
+    i, j = np.indices((K, K))
+    tables: list[NDArray[np.int64]] = []
+    for name in ("slope", "stretch"):
+        at = lay[name] + K * i + j
+        tables.extend(sparse_rows(kept[at], at, 2 * j, zero))
+    pairs = _pairs(K)
+    i, m, q = np.indices((K, K, pairs))
+    at = (lay["wake"] + (K * i + m) * pairs + q).reshape(K, K * pairs)
+    rows = np.stack([q, 2 * K + 2 * m + 1], axis=-1).reshape(K, K * pairs, 2)
+    tables.extend(sparse_rows(kept[at], at, rows, zero))
+    return tuple(tables)
+
+
+def with_zero_row(p: NDArray) -> NDArray[np.float64]:
+    """``p`` (shape ``(P, …)``) with a row of zeros appended: the padding row of
+    :func:`cubic_pattern`'s tables."""
+    return np.concatenate([p, np.zeros((1, *p.shape[1:]), dtype=p.dtype)])
+
+
 @numba.njit(cache=True, inline="always")
-def cubic_terms(x: NDArray, p: NDArray, out: NDArray, columns: int, K: int, n: int) -> None:
+def pair_products(x: NDArray, out: NDArray, columns: int, K: int) -> None:
+    """``out[(jk), :] = q_j q_k`` over pairs ``j ≤ k`` in row-major order (the wake tensor's
+    last index)."""
+    wq = 2 * K
+    q = 0
+    for j in range(K):
+        for k in range(j, K):
+            for b in range(columns):
+                out[q, b] = x[wq + 2 * j, b] * x[wq + 2 * k, b]
+            q += 1
+
+
+@numba.njit(cache=True, inline="always")
+def cubic_terms(x: NDArray, p: NDArray, out: NDArray, columns: int, K: int, n: int,
+                pattern: tuple, work: NDArray, wake: NDArray, wake_sum) -> None:
     """Write the cubic part of ``ẋ`` (stretching, absorber cubic springs, wake saturation;
-    layout as :func:`linear_terms`). Only the velocity rows are nonzero."""
-    st = 7
-    sr = st + 3 * K * K
-    sl = sr + K * K
-    wk = sl + K * K
+    layout as :func:`linear_terms`). Only the velocity rows are nonzero.
+
+    ``p`` (shape ``(P + 1, C)``) ends in a row of zeros (:func:`with_zero_row`);
+    ``pattern`` holds the tables of :func:`cubic_pattern` (sums over them skip exact zeros
+    only); ``work`` is scratch of shape ``(K(K+1)/2 + K + 1, C)``. The wake tensor is read
+    from ``wake`` by ``wake_sum``: ``p`` itself with
+    :func:`~vivgym.physics.linalg.sparse_row_triple`, or, when it is the same for every
+    column (one basis for the batch), one column of ``p`` (shape ``(P + 1,)``) with
+    :func:`~vivgym.physics.linalg.sparse_row_triple_shared`.
+    """
+    slope_at, slope_rows, stretch_at, stretch_rows, wake_at, wake_rows = pattern
     pairs = K * (K + 1) // 2
-    ab = wk + K * K * pairs
+    ab = 7 + 5 * K * K + K * K * pairs
     stride = 2 * K + 4
     wq = 2 * K
     va = 4 * K
+    tension = work[pairs + K]  # yᵀSy, the stretching's extra tension over λ/2
     for b in range(columns):
-        stretch = 0.0
-        for i in range(K):
-            acc = 0.0
-            for j in range(K):
-                acc += p[sl + K * i + j, b] * x[2 * j, b]
-            stretch += x[2 * i, b] * acc
-        stretch *= p[5, b]
-        for i in range(K):
-            acc = 0.0
-            for j in range(K):
-                acc += p[sr + K * i + j, b] * x[2 * j, b]
+        tension[b] = 0.0
+    for i in range(K):
+        sy = work[pairs + i]  # (S y)_i
+        for b in range(columns):
+            sy[b] = 0.0
+        sparse_row_dot(p, slope_at, slope_rows, x, i, sy, columns)
+        for b in range(columns):
+            tension[b] += x[2 * i, b] * sy[b]
+    for i in range(K):
+        force = out[2 * i + 1]
+        for b in range(columns):
             out[2 * i, b] = 0.0
-            out[2 * i + 1, b] = -stretch * acc
+            force[b] = 0.0
+        sparse_row_dot(p, stretch_at, stretch_rows, x, i, force, columns)
+        for b in range(columns):
+            force[b] *= -p[5, b] * tension[b]
     for m in range(n):
         base = ab + stride * m
         for b in range(columns):
@@ -291,35 +366,50 @@ def cubic_terms(x: NDArray, p: NDArray, out: NDArray, columns: int, K: int, n: i
                 out[2 * i + 1, b] -= p[base + K + i, b] * reaction
             out[va + 2 * m, b] = 0.0
             out[va + 2 * m + 1, b] = reaction * p[base + 2 * K, b]
-    for b in range(columns):
-        gain = p[0, b] * p[2, b]
-        for i in range(K):
-            total = 0.0
-            for m in range(K):
-                acc = 0.0
-                q = 0
-                for j in range(K):
-                    for k in range(j, K):
-                        acc += p[wk + (K * i + m) * pairs + q, b] * x[wq + 2 * j, b] * x[
-                            wq + 2 * k, b]
-                        q += 1
-                total += acc * x[wq + 2 * m + 1, b]
+    pair_products(x, work, columns, K)
+    for i in range(K):
+        saturation = out[wq + 2 * i + 1]
+        for b in range(columns):
             out[wq + 2 * i, b] = 0.0
-            out[wq + 2 * i + 1, b] = -gain * total + p[4, b] * out[2 * i + 1, b]
+            saturation[b] = 0.0
+        wake_sum(wake, wake_at, wake_rows, work, x, i, saturation, columns)
+        for b in range(columns):
+            saturation[b] = -p[0, b] * p[2, b] * saturation[b] + p[4, b] * out[2 * i + 1, b]
+
+
+def work_size(K: int) -> int:
+    """Rows of :func:`cubic_terms`' scratch."""
+    return _pairs(K) + K + 1
+
+
+@lru_cache(maxsize=64)
+def dense_pattern(K: int, n: int) -> tuple[NDArray[np.int64], ...]:
+    """:func:`cubic_pattern` keeping every coefficient: the dense computation."""
+    return cubic_pattern(np.ones(parameter_layout(K, n)["size"]), K, n)
 
 
 @numba.njit(cache=True)
-def rhs(x: NDArray, p: NDArray, K: int, n: int) -> NDArray:
-    """Full right-hand side ``ẋ = f(x; p)`` for one state (shape ``(d,)``) or states as
-    columns (shape ``(d, C)`` with ``p`` of shape ``(P, C)``)."""
-    x2 = x.reshape((x.shape[0], -1))
-    p2 = p.reshape((p.shape[0], -1))
-    out = np.empty_like(x2)
-    tmp = np.empty_like(x2)
-    linear_terms(x2, p2, out, x2.shape[1], K, n)
-    cubic_terms(x2, p2, tmp, x2.shape[1], K, n)
+def _rhs(x: NDArray, p: NDArray, K: int, n: int, pattern: tuple) -> NDArray:
+    out = np.empty_like(x)
+    tmp = np.empty_like(x)
+    work = np.empty((K * (K + 1) // 2 + K + 1, x.shape[1]))
+    linear_terms(x, p, out, x.shape[1], K, n)
+    cubic_terms(x, p, tmp, x.shape[1], K, n, pattern, work, p, sparse_row_triple)
     out += tmp
-    return out.reshape(x.shape)
+    return out
+
+
+def rhs(x: ArrayLike, p: ArrayLike, K: int, n: int) -> NDArray[np.float64]:
+    """Full right-hand side ``ẋ = f(x; p)`` for one state (shape ``(d,)``) or states as
+    columns (shape ``(d, C)`` with ``p`` of shape ``(P, C)``), summing every coefficient
+    (:func:`dense_pattern`): the reference the integrator's sparse sums are tested against."""
+    x = np.asarray(x, dtype=float)
+    p = np.asarray(p, dtype=float)
+    x2 = np.ascontiguousarray(x.reshape((x.shape[0], -1)))
+    p2 = with_zero_row(np.ascontiguousarray(p.reshape((p.shape[0], -1))))
+    if p2.shape[1] != x2.shape[1]:
+        p2 = np.ascontiguousarray(np.broadcast_to(p2, (p2.shape[0], x2.shape[1])))
+    return _rhs(x2, p2, K, n, dense_pattern(K, n)).reshape(x.shape)
 
 
 def linear_matrix(p: NDArray, K: int, n: int) -> NDArray[np.float64]:

@@ -5,6 +5,20 @@ the linear part propagated exactly by ``E = exp(L h/2)``, the cubic terms by cla
 with the multi-mode cubic terms of :mod:`vivgym.physics.multimode.equations`; chunking and
 matrix exponential are the single-mode integrator's own. The step is a fraction of the period of
 ``ω̄_s``: every mode of the basis lies near it (they are chosen around lock-in).
+
+Exact zeros are skipped, found once per :meth:`MultiModeLawson.set_params` over the whole
+batch. Without absorbers the basis integrals are closed forms (:func:`~vivgym.physics.
+multimode.basis.sine_integrals`): ``M``, ``D``, ``K``, ``S`` and the lift are diagonal, the
+linear matrix is one 4 × 4 block per mode (``y_i, ẏ_i, q_i, q̇_i``) and so is ``E``
+(:func:`~vivgym.physics.linalg.expm_batch` keeps the zeros), and the wake tensor is nonzero only
+where ``i ± j ± k ± l = 0``. ``E`` is then applied as sparse rows (four entries per row instead
+of ``d``) and the cubic terms sum only their nonzero coefficients
+(:func:`~vivgym.physics.multimode.equations.cubic_pattern`); with absorbers every matrix is
+dense and ``E`` is the dense product of the single-mode ROM. Either way the arithmetic is the
+dense computation's, less terms that are exactly zero, so results agree to round-off
+(``tests/test_multimode.py``). The wake tensor depends on the basis alone; when it is the same
+for every trajectory of the batch it is read once per entry instead of once per column. Batches
+come in chunks of 16 or 64 columns so that LLVM vectorises the loops over them.
 """
 
 from __future__ import annotations
@@ -15,45 +29,124 @@ import numba
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from vivgym.physics.linalg import expm_batch
+from vivgym.physics.linalg import (
+    expm_batch,
+    sparse_row_dot,
+    sparse_row_triple,
+    sparse_row_triple_shared,
+    sparse_rows,
+)
 from vivgym.physics.multimode.equations import (
+    cubic_pattern,
     cubic_terms,
     linear_matrix,
     parameter_layout,
     state_size,
+    with_zero_row,
+    work_size,
 )
 from vivgym.physics.rom.lawson import (
     _FAST,
     DEFAULT_STEPS_PER_PERIOD,
     _chunk,
+    _matvec,
     _unchunk,
+    _velocity_matvec,
     lawson_step,
 )
 
-__all__ = ["MultiModeLawson"]
+__all__ = ["MultiModeLawson", "propagator_rows"]
 
 
 @numba.njit(cache=True, inline="always")
 def _cubic(x: NDArray, p: NDArray, out: NDArray, width: int, dims: tuple) -> None:
-    """:func:`cubic_terms` in the form :func:`lawson_step` calls (``dims = (K, n)``)."""
-    cubic_terms(x, p, out, width, dims[0], dims[1])
+    """:func:`cubic_terms` in the form :func:`lawson_step` calls, the wake tensor per column
+    (``dims = (K, n, pattern, work)``)."""
+    cubic_terms(x, p, out, width, dims[0], dims[1], dims[2], dims[3], p, sparse_row_triple)
 
 
-def _make_kernel(width: int, K: int, n: int):
-    """The parallel chunk loop for ``width`` columns, ``K`` modes and ``n`` absorbers (closure
+@numba.njit(cache=True, inline="always")
+def _cubic_shared_wake(x: NDArray, p: NDArray, out: NDArray, width: int, dims: tuple
+                       ) -> None:
+    """As :func:`_cubic` with the wake tensor the same for the whole batch, one column of
+    ``p`` (``dims = (K, n, pattern, work, wake)``)."""
+    cubic_terms(x, p, out, width, dims[0], dims[1], dims[2], dims[3], dims[4],
+                sparse_row_triple_shared)
+
+
+@numba.njit(cache=True, inline="always", fastmath=_FAST)
+def _sparse_propagate(e: tuple, x: NDArray, out: NDArray, width: int, d: int) -> None:
+    """``out = E x`` with ``E`` as sparse rows ``e = (values, at, rows, …)``."""
+    values, at, rows = e[0], e[1], e[2]
+    for i in range(d):
+        row = out[i]
+        for b in range(width):
+            row[b] = 0.0
+        sparse_row_dot(values, at, rows, x, i, row, width)
+
+
+@numba.njit(cache=True, inline="always", fastmath=_FAST)
+def _sparse_propagate_velocity(e: tuple, x: NDArray, out: NDArray, width: int, d: int
+                               ) -> None:
+    """As :func:`_sparse_propagate` with the rows of ``E``'s velocity columns ``e[3:6]``."""
+    _sparse_propagate(e[3:], x, out, width, d)
+
+
+def propagator_rows(e: NDArray, velocity: bool = False
+                    ) -> tuple[NDArray[np.float64], NDArray[np.int64], NDArray[np.int64]]:
+    """Sparse rows of propagators ``e`` (shape ``(B, d, d)``): their union of nonzero entries.
+
+    Returns ``values`` (shape ``(B, d·R)``: row ``i``'s ``R`` entries, padding zeros),
+    ``at`` (``at[i, r] = R i + r``) and ``rows`` (shape ``(d, R)``, the columns of ``E``) as
+    :func:`vivgym.physics.linalg.sparse_rows`; ``velocity`` keeps only the velocity columns
+    1, 3, 5, … (what :func:`lawson_step` propagates the cubic terms with).
+    """
+    batch, d = e.shape[0], e.shape[1]
+    mask = np.any(e != 0.0, axis=0)
+    if velocity:
+        mask[:, 0::2] = False
+    entries, rows = sparse_rows(mask, np.arange(d * d).reshape(d, d),
+                                np.broadcast_to(np.arange(d), (d, d)), d * d)
+    padded = np.concatenate([e.reshape(batch, d * d), np.zeros((batch, 1))], axis=1)
+    return padded[:, entries.ravel()], np.arange(entries.size).reshape(entries.shape), rows
+
+
+@numba.njit(cache=True, inline="always")
+def _sparse_chunk(e: tuple, c: int) -> tuple:
+    """Chunk ``c`` of sparse propagator rows (:func:`propagator_rows`, full and velocity)."""
+    return (e[0][c], e[1], e[2], e[3][c], e[4], e[5])
+
+
+@numba.njit(cache=True, inline="always")
+def _dense_chunk(e: tuple, c: int) -> NDArray:
+    """Chunk ``c`` of dense propagators."""
+    return e[0][c]
+
+
+def _make_kernel(width: int, K: int, n: int, sparse: bool, shared_wake: bool):
+    """The parallel chunk loop for ``width`` columns, ``K`` modes and ``n`` absorbers, with
+    ``E`` as sparse rows or dense and the wake tensor per column or shared (closure
     constants: constant loop bounds; numba caches each combination)."""
     d = 4 * K + 2 * n
+    rows = work_size(K)
+    propagate = _sparse_propagate if sparse else _matvec
+    propagate_velocity = _sparse_propagate_velocity if sparse else _velocity_matvec
+    chunk = _sparse_chunk if sparse else _dense_chunk
+    cubic = _cubic_shared_wake if shared_wake else _cubic
 
     @numba.njit(cache=True, parallel=True, fastmath=_FAST)
-    def kernel(x: NDArray, p: NDArray, e: NDArray, h: NDArray, n_steps: int, stride: int,
-               records: NDArray) -> None:
+    def kernel(x: NDArray, p: NDArray, e: tuple, h: NDArray, pattern: tuple, wake: NDArray,
+               n_steps: int, stride: int, records: NDArray) -> None:
         for c in numba.prange(x.shape[0]):
             w = np.empty((8, d, width), dtype=x.dtype)
+            work = np.empty((rows, width), dtype=x.dtype)
             xc = x[c].copy()
+            ec = chunk(e, c)
             k = 0
             countdown = stride
             for _ in range(n_steps):
-                lawson_step(xc, p[c], e[c], h[c], w, width, d, _cubic, (K, n))
+                lawson_step(xc, p[c], ec, h[c], w, width, d, cubic,
+                            (K, n, pattern, work, wake), propagate, propagate_velocity)
                 countdown -= 1
                 if countdown == 0:
                     records[c, k] = xc
@@ -64,7 +157,12 @@ def _make_kernel(width: int, K: int, n: int):
     return kernel
 
 
-_KERNELS: dict[tuple[int, int, int], object] = {}
+_KERNELS: dict[tuple[int, int, int, bool, bool], object] = {}
+
+
+def _chunk_width(batch: int) -> int:
+    """Columns per chunk: 16 or more vectorise (fewer are unrolled into scalar code)."""
+    return 1 if batch == 1 else 16 if batch <= 128 else 64
 
 
 @dataclass
@@ -80,6 +178,14 @@ class MultiModeLawson:
         ``K`` and ``n``.
     steps_per_period : int
         Steps per period ``2π/ω̄_s``.
+
+    Attributes
+    ----------
+    sparse : bool
+        ``E`` is applied as sparse rows (it has exact zeros in every trajectory, e.g. without
+        absorbers), else as the dense product.
+    shared_wake : bool
+        Every trajectory has the same wake tensor, stored once.
     """
 
     params: NDArray
@@ -93,7 +199,8 @@ class MultiModeLawson:
         self.set_params(self.params)
 
     def set_params(self, params: ArrayLike) -> None:
-        """Replace the parameter vectors; recompute the steps and propagators."""
+        """Replace the parameter vectors; recompute the steps, the propagators and the
+        pattern of exact zeros the kernel skips (module docstring)."""
         params = np.ascontiguousarray(np.atleast_2d(np.asarray(params, dtype=float)))
         size = parameter_layout(self.modes, self.n_absorbers)["size"]
         if params.shape[1] != size:
@@ -106,13 +213,26 @@ class MultiModeLawson:
         self.h = 2.0 * np.pi / (params[:, 0] * self.steps_per_period)
         half = np.stack([linear_matrix(row, self.modes, self.n_absorbers) * (0.5 * hb)
                          for row, hb in zip(params, self.h, strict=True)])
-        width = 1 if len(params) == 1 else 8
+        width = _chunk_width(len(params))
         self._width = width
         coefficients = np.stack([self.h, 0.5 * self.h, self.h / 6.0, np.full_like(self.h, 2.0)],
                                 axis=1)
-        self._p = _chunk(params, width)
-        self._e = _chunk(expm_batch(half), width)
+        self._p = _chunk(with_zero_row(params.T).T, width)
+        self._pattern = cubic_pattern(params, self.modes, self.n_absorbers)
+        lay = parameter_layout(self.modes, self.n_absorbers)
+        tensor = params[:, lay["wake"]:lay["absorbers"]]
+        self.shared_wake = bool(np.all(tensor == tensor[0]))
+        self._wake = with_zero_row(params[0])
         self._h = _chunk(coefficients, width)
+        e = expm_batch(half)
+        values, at, rows = propagator_rows(e)
+        self.sparse = at.shape[1] < self.dimension
+        if self.sparse:
+            velocity_values, velocity_at, velocity_rows = propagator_rows(e, velocity=True)
+            self._e = (_chunk(values, width), at, rows, _chunk(velocity_values, width),
+                       velocity_at, velocity_rows)
+        else:
+            self._e = (_chunk(e, width),)
 
     @property
     def batch_size(self) -> int:
@@ -135,13 +255,14 @@ class MultiModeLawson:
                              f"got {x.shape}")
         if n_steps < 0 or stride < 0:
             raise ValueError("n_steps and stride must be >= 0")
-        key = (self._width, self.modes, self.n_absorbers)
+        key = (self._width, self.modes, self.n_absorbers, self.sparse, self.shared_wake)
         if key not in _KERNELS:
             _KERNELS[key] = _make_kernel(*key)
         xc = _chunk(x, self._width)
         n_rec = n_steps // stride if stride > 0 else 0
         records = np.empty((xc.shape[0], n_rec, *xc.shape[1:]))
-        _KERNELS[key](xc, self._p, self._e, self._h, int(n_steps), int(stride), records)
+        _KERNELS[key](xc, self._p, self._e, self._h, self._pattern, self._wake, int(n_steps),
+                      int(stride), records)
         x_end = _unchunk(xc, self.batch_size)
         if n_rec:
             r = np.moveaxis(records, -1, 1)

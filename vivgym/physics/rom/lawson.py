@@ -59,8 +59,9 @@ _FAST = {"reassoc", "contract"}  # lets LLVM vectorise sums; keeps NaN/inf seman
 def _matvec(m: NDArray, x: NDArray, out: NDArray, width: int, d: int) -> None:
     """``out[:, b] = m[:, :, b] @ x[:, b]`` for every column ``b``.
 
-    Compiled with constant ``width`` and ``d``: the sum over ``j`` unrolls into registers and
-    the loop over columns vectorises.
+    Compiled with constant ``width`` and ``d``: the sum over ``j`` unrolls into registers.
+    LLVM vectorises the loop over columns when there are 16 or more (the multi-mode ROM's
+    chunks); eight it unrolls into scalar code.
     """
     for i in range(d):
         for b in range(width):
@@ -83,20 +84,24 @@ def _velocity_matvec(m: NDArray, x: NDArray, out: NDArray, width: int, d: int) -
 
 
 @numba.njit(cache=True, inline="always", fastmath=_FAST)
-def lawson_step(x: NDArray, p: NDArray, e: NDArray, h: NDArray, w: NDArray, width: int,
-                d: int, cubic, dims: tuple) -> None:
+def lawson_step(x: NDArray, p: NDArray, e: object, h: NDArray, w: NDArray, width: int,
+                d: int, cubic, dims: tuple, propagate, propagate_velocity) -> None:
     """Advance the columns of ``x`` (shape (d, C)) by one Lawson-RK4 step in place.
 
-    ``p`` (P, C) parameters, ``e`` (d, d, C) propagators ``exp(L h/2)``, ``h`` (4, C) step
-    coefficients ``h, h/2, h/6, 2`` (arrays, so that float32 columns stay float32), ``w``
-    (8, d, C) scratch; ``cubic(x, p, out, width, dims)`` writes the model's cubic terms
-    (this module's single-mode ROM, or :mod:`vivgym.physics.multimode`'s), ``dims`` its
-    sizes. Callers pass compile-time constants for ``width``, ``d`` and ``dims``.
+    ``p`` (P, C) parameters, ``e`` the propagators ``E = exp(L h/2)`` in the form
+    ``propagate(e, x, out, width, d)`` (``out = E x``) and ``propagate_velocity`` (the same
+    for an ``x`` that is zero but in the velocity rows) read: this module's dense
+    ``(d, d, C)`` array with :func:`_matvec` and :func:`_velocity_matvec`, or the multi-mode
+    ROM's sparse rows. ``h`` (4, C) step coefficients ``h, h/2, h/6, 2`` (arrays, so that
+    float32 columns stay float32), ``w`` (8, d, C) scratch; ``cubic(x, p, out, width, dims)``
+    writes the model's cubic terms (this module's single-mode ROM, or
+    :mod:`vivgym.physics.multimode`'s), ``dims`` its sizes and fixed data. Callers pass
+    compile-time constants for ``width``, ``d`` and the sizes in ``dims``.
     """
     a1, ex, ea1, xs, a2, a3, a4, tmp = w[0], w[1], w[2], w[3], w[4], w[5], w[6], w[7]
     cubic(x, p, a1, width, dims)
-    _matvec(e, x, ex, width, d)
-    _velocity_matvec(e, a1, ea1, width, d)
+    propagate(e, x, ex, width, d)
+    propagate_velocity(e, a1, ea1, width, d)
     for i in range(d):
         for b in range(width):
             xs[i, b] = ex[i, b] + h[1, b] * ea1[i, b]
@@ -108,12 +113,12 @@ def lawson_step(x: NDArray, p: NDArray, e: NDArray, h: NDArray, w: NDArray, widt
     for i in range(d):
         for b in range(width):
             tmp[i, b] = ex[i, b] + h[0, b] * a3[i, b]
-    _matvec(e, tmp, xs, width, d)
+    propagate(e, tmp, xs, width, d)
     cubic(xs, p, a4, width, dims)
     for i in range(d):
         for b in range(width):
             tmp[i, b] = ex[i, b] + h[2, b] * (ea1[i, b] + h[3, b] * (a2[i, b] + a3[i, b]))
-    _matvec(e, tmp, xs, width, d)
+    propagate(e, tmp, xs, width, d)
     for i in range(d):
         for b in range(width):
             x[i, b] = xs[i, b] + h[2, b] * a4[i, b]
@@ -147,7 +152,8 @@ def _make_chunk_kernel(width: int, n: int):
             k = 0
             countdown = stride
             for _ in range(n_steps):
-                lawson_step(xc, pc, ec, hc, w, width, d, _cubic, (n,))
+                lawson_step(xc, pc, ec, hc, w, width, d, _cubic, (n,), _matvec,
+                            _velocity_matvec)
                 countdown -= 1
                 if countdown == 0:  # never true when stride == 0
                     records[c, k] = xc
