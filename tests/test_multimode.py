@@ -1,15 +1,20 @@
 """The multi-mode ROM and slow flow: K = 1 against the single-mode model, the linear spectrum
-against the exact coupled frequencies, energy conservation, closed-form sine integrals."""
+against the exact coupled frequencies, energy conservation, closed-form sine integrals, the
+integrator's sparse kernel against a dense Lawson step."""
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
+import scipy.linalg
 from scipy.integrate import solve_ivp
 
 from vivgym.config import load_parameter_set, with_override
 from vivgym.lines.config import load_line
 from vivgym.lines.dampers import model_absorbers
+from vivgym.lines.model import line_model
 from vivgym.lines.modes import tension_parameter
 from vivgym.params import Absorber
 from vivgym.physics import rom
@@ -19,6 +24,7 @@ from vivgym.physics.multimode import equations as mm
 from vivgym.physics.multimode.basis import multimode_basis, sine_integrals
 from vivgym.physics.multimode.lawson import MultiModeLawson
 from vivgym.physics.multimode.slowflow import slow_flow_model, slow_rhs
+from vivgym.resources import CONFIG_ROOT
 
 PAPER_SETS = ("fig2", "fig7", "fig8", "fig10", "fig14")
 
@@ -153,3 +159,62 @@ def test_time_unit_is_a_change_of_variables():
     f = mm.rhs(x, params.vector, 1, n)
     g = mm.rhs(x * speeds, scaled.vector, 1, n)
     assert np.allclose(g, f * speeds * u, rtol=1e-12, atol=0.0)
+
+
+def _dense_lawson(vector, K, n, h, x0, steps):
+    """Lawson-RK4 (``vivgym.physics.rom.lawson``'s scheme) in numpy: ``E`` from scipy's
+    ``expm`` of the dense ``L``, the cubic terms as ``rhs − L x`` with every coefficient."""
+    L = mm.linear_matrix(vector, K, n)
+    E = scipy.linalg.expm(0.5 * h * L)
+
+    def cubic(x):
+        return mm.rhs(x, vector, K, n) - L @ x
+
+    x, out = np.array(x0, dtype=float), []
+    for _ in range(steps):
+        a1 = cubic(x)
+        ex = E @ x
+        a2 = cubic(ex + 0.5 * h * (E @ a1))
+        a3 = cubic(ex + 0.5 * h * a2)
+        a4 = cubic(E @ (ex + h * a3))
+        x = E @ (ex + h / 6.0 * (E @ a1 + 2.0 * a2 + 2.0 * a3)) + h / 6.0 * a4
+        out.append(x)
+    return np.array(out)
+
+
+@pytest.mark.parametrize("shared_wake", [True, False])
+@pytest.mark.parametrize("name", ["drake_300m", "drake_300m_damper"])
+def test_sparse_kernel_is_the_dense_lawson_step(name, shared_wake):
+    """Seven modes near mode 97 at 3 m/s: without dampers the kernel skips the exact zeros of
+    ``E`` and of the cubic coefficients, with dampers nothing is zero; either way the
+    trajectory is the dense computation's to round-off over 300 steps (15 periods), for a
+    batch sharing one wake tensor and for one whose columns differ."""
+    line = load_line(CONFIG_ROOT / "lines" / f"{name}.yaml")
+    params = line_model(line, 3.0, 7, damping_ratio=2.5e-4).params
+    K, n = params.modes, params.n_absorbers
+    other = params if shared_wake else dataclasses.replace(params, quartic=1.5 * params.quartic)
+    vectors = np.stack([params.vector, other.in_time_unit(1.01).vector])
+    x0 = np.zeros((2, mm.state_size(K, n)))
+    rng = np.random.default_rng(3)
+    x0[:, 2 * K:4 * K:2] = 0.1 * rng.normal(size=(2, K))
+    x0[:, 0:2 * K:2] = 1e-4 * rng.normal(size=(2, K))
+    batch = MultiModeLawson(vectors, K, n)
+    assert batch.sparse == (n == 0) and batch.shared_wake == shared_wake
+    if n == 0:  # the exact zeros are skipped: 310 of 1372 wake coefficients are kept
+        assert batch._pattern[4].size < mm.dense_pattern(K, n)[4].size / 3
+    reference = np.stack([_dense_lawson(vectors[c], K, n, batch.h[c], x0[c], 300)
+                          for c in range(2)])
+    scale = np.max(np.abs(reference), axis=1, keepdims=True)  # per trajectory and state row
+    assert np.all(np.isfinite(reference)) and np.all(scale > 0.0)
+
+    def error():
+        return np.max(np.abs(batch.advance(x0, 300, stride=1)[1] - reference) / scale)
+
+    assert error() <= 1e-12
+    # the comparison sees a single dropped coefficient (the error may even be NaN: without it
+    # the wake can diverge)
+    slope_at, slope_rows, stretch_at, stretch_rows, wake_at, wake_rows = batch._pattern
+    dropped = wake_at.copy()
+    dropped[0, 0] = len(params.vector)  # the zero row
+    batch._pattern = (slope_at, slope_rows, stretch_at, stretch_rows, dropped, wake_rows)
+    assert not error() <= 1e-9
