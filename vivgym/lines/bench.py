@@ -19,9 +19,10 @@ def bench_multimode(*, batch_size: int = 256, periods: float = 200.0, modes: int
                     repeats: int = 3) -> dict[str, Any]:
     """Shedding periods per second of (a) today's single-mode Lawson ROM (paper Fig. 8, one
     absorber pair, batch float64) and (b) the ``modes``-mode ROM of Drake at 300 m and 3 m/s
-    (no damper; batch float64), and (c) the wall time of one settling of the ``modes``-mode
-    slow flow at 6 m/s from the seed of :mod:`vivgym.lines.simulate` (power-law damping
-    ratio fixed at its converged value)."""
+    without damper (exact zeros skipped) and with its Stockbridge damper (dense), batch
+    float64, and (c) the wall time of one settling of the ``modes``-mode slow flow at 6 m/s
+    from the seed of :mod:`vivgym.lines.simulate` (power-law damping ratio fixed at its
+    converged value)."""
     from vivgym.bench import BENCH_CONFIG
     from vivgym.config import load_parameter_set
     from vivgym.lines.config import load_line
@@ -37,18 +38,12 @@ def bench_multimode(*, batch_size: int = 256, periods: float = 200.0, modes: int
                        for s in np.linspace(-1, 1, batch_size)])
     one = LawsonBatch(single, DEFAULT_STEPS_PER_PERIOD)
     x1 = np.repeat(initial_state(system, basis)[None], batch_size, axis=0)
-    line = load_line(CONFIG_ROOT / "lines" / "drake_300m.yaml")
-    model = line_model(line, 3.0, modes, damping_ratio=2.5e-4)
-    p = model.params
-    many = MultiModeLawson(np.repeat(p.vector[None], batch_size, axis=0), modes,
-                           p.n_absorbers, DEFAULT_STEPS_PER_PERIOD)
-    xm = np.zeros((batch_size, many.dimension))
-    xm[:, 2 * modes:4 * modes:2] = 1e-3
     steps = int(periods * DEFAULT_STEPS_PER_PERIOD)
     one.advance(x1, 10)
-    many.advance(xm, 10)
     t_one = _best(lambda: one.advance(x1, steps), repeats)
-    t_many = _best(lambda: many.advance(xm, steps), repeats)
+    t_many, t_damper = (_time_multimode(name, modes, batch_size, steps, repeats)
+                        for name in ("drake_300m", "drake_300m_damper"))
+    line = load_line(CONFIG_ROOT / "lines" / "drake_300m.yaml")
     steady_model = line_model(line, 6.0, modes, damping_ratio=8.9e-4)
     _, state = slowflow_response(steady_model)
     t_steady = _best(lambda: slowflow_response(steady_model), repeats)
@@ -59,7 +54,27 @@ def bench_multimode(*, batch_size: int = 256, periods: float = 200.0, modes: int
     t_follow = _best(lambda: slowflow_response(next_model, start, follow=True), repeats)
     rate_one = batch_size * periods / t_one
     rate_many = batch_size * periods / t_many
+    rate_damper = batch_size * periods / t_damper
     return {"batch_size": batch_size, "modes": modes,
             "single_mode_periods_per_s": rate_one, "multimode_periods_per_s": rate_many,
             "ratio": rate_many / rate_one, "target_ratio": 1.0 / modes,
+            "multimode_damper_periods_per_s": rate_damper,
+            "ratio_damper": rate_damper / rate_one,
             "slowflow_steady_s": t_steady, "slowflow_follow_s": t_follow}
+
+
+def _time_multimode(name: str, modes: int, batch_size: int, steps: int, repeats: int
+                    ) -> float:
+    """Best wall time of ``steps`` Lawson steps of the ``modes``-mode ROM of the line
+    ``configs/lines/<name>.yaml`` at 3 m/s (``batch_size`` copies, wake seeded at 1e-3)."""
+    from vivgym.lines.config import load_line
+    from vivgym.lines.model import line_model
+
+    line = load_line(CONFIG_ROOT / "lines" / f"{name}.yaml")
+    p = line_model(line, 3.0, modes, damping_ratio=2.5e-4).params
+    many = MultiModeLawson(np.repeat(p.vector[None], batch_size, axis=0), modes,
+                           p.n_absorbers, DEFAULT_STEPS_PER_PERIOD)
+    xm = np.zeros((batch_size, many.dimension))
+    xm[:, 2 * modes:4 * modes:2] = 1e-3
+    many.advance(xm, 10)
+    return _best(lambda: many.advance(xm, steps), repeats)
