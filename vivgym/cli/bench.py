@@ -114,7 +114,7 @@ def _run_multimode(args: argparse.Namespace) -> int:
     print(f"  {r['modes']}-mode ROM (Drake, 300 m, 3 m/s)      "
           f"{r['multimode_periods_per_s']:>14,.0f}   ratio {r['ratio']:.3f} "
           f"(target >= {r['target_ratio']:.3f})")
-    print(f"  {r['modes']}-mode ROM, with damper (dense)    "
+    print(f"  {r['modes']}-mode ROM (same line, with damper)   "
           f"{r['multimode_damper_periods_per_s']:>14,.0f}   ratio {r['ratio_damper']:.3f}")
     print(f"  {r['modes']}-mode slow flow, steady state at 6 m/s from rest: "
           f"{1e3 * r['slowflow_steady_s']:.1f} ms, from 6 m/s at 6.05 m/s (a sweep's step): "

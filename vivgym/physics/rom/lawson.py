@@ -60,8 +60,8 @@ def _matvec(m: NDArray, x: NDArray, out: NDArray, width: int, d: int) -> None:
     """``out[:, b] = m[:, :, b] @ x[:, b]`` for every column ``b``.
 
     Compiled with constant ``width`` and ``d``: the sum over ``j`` unrolls into registers.
-    LLVM vectorises the loop over columns when there are 16 or more (the multi-mode ROM's
-    chunks); eight it unrolls into scalar code.
+    LLVM vectorises the loop over columns when there are 16 or more; eight it unrolls into
+    scalar code.
     """
     for i in range(d):
         for b in range(width):
