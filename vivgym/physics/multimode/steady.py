@@ -221,8 +221,8 @@ def _equilibrium(model: SlowFlowModel, z: NDArray, nu: float | None, iterations:
     keep[int(np.argmin(np.abs(ev)))] = False  # the phase mode
     worst = int(np.argmax(np.where(keep, ev.real, -np.inf)))
     stable = bool(ev[worst].real < 1e-9 * max(1.0, float(np.max(np.abs(ev)))))
-    v = vectors[:, worst]
-    direction = (v[:d] + 1j * v[d:]).real if np.isrealobj(v) else v[:d].real + 1j * v[d:].real
+    v = vectors[:, worst].real  # a real direction of (Re z, Im z) in the unstable space
+    direction = v[:d] + 1j * v[d:]
     return root, float(u[-1]), True, stable, direction
 
 
