@@ -58,6 +58,7 @@ from vivgym.params import Absorber
 from vivgym.physics.modes import natural_frequencies
 from vivgym.physics.multimode.basis import MultiModeBasis, multimode_basis
 from vivgym.physics.multimode.equations import MultiModeParameters, multimode_parameters
+from vivgym.physics.multimode.slowflow import free_wake_phase_rate
 
 __all__ = ["LineModel", "band_modes", "equivalent_damping_ratio", "free_wake_frequency_ratio",
            "line_model"]
@@ -118,7 +119,7 @@ def free_wake_frequency_ratio(epsilon: float) -> float:
     frequency ``St U/D`` is the frequency of the shedding observed, i.e. of the limit cycle,
     so the model's ``Ω`` is ``2π St U/D`` over this ratio (0.56 % above it at ``ε = 0.3``,
     more than the spacing of the modes above 110 on a 300 m Drake span)."""
-    return 1.0 - epsilon * epsilon / 16.0
+    return 1.0 + free_wake_phase_rate(1.0, epsilon)
 
 
 def band_modes(line: Line, wind_speed: float, count: int) -> NDArray[np.int64]:

@@ -39,8 +39,8 @@ from numpy.typing import NDArray
 
 from vivgym.physics.multimode.equations import MultiModeParameters
 
-__all__ = ["SlowFlowModel", "absorber_dynamic_stiffness", "coupled_modes", "slow_flow_model",
-           "slow_rhs"]
+__all__ = ["SlowFlowModel", "absorber_dynamic_stiffness", "coupled_modes",
+           "free_wake_phase_rate", "slow_flow_model", "slow_rhs"]
 
 
 @dataclass(frozen=True)
@@ -105,11 +105,6 @@ class SlowFlowModel:
     def modes(self) -> int:
         """``K``."""
         return len(self.omegas)
-
-    @property
-    def decay_rates(self) -> NDArray[np.float64]:
-        """``Re Λ_jj``: each mode's linear decay rate."""
-        return np.diag(self.linear).real.copy()
 
     @property
     def slowest_decay_rate(self) -> float:
@@ -184,6 +179,12 @@ def coupled_modes(params: MultiModeParameters, near: NDArray[np.float64]
     return omegas[picked], masses, modes[:K], modes[K:]
 
 
+def free_wake_phase_rate(omega_s: float, epsilon: float) -> float:
+    """``w = −ω̄_s ε²/16`` (``ε = G C_L0²``): the free Van der Pol wake's second-order phase
+    rate, by which its limit cycle runs slower than ``ω̄_s``."""
+    return -omega_s * epsilon * epsilon / 16.0
+
+
 def absorber_dynamic_stiffness(params: MultiModeParameters, omega: float
                                ) -> NDArray[np.complex128]:
     """``S_p(ω) = −κ_p α2p ω²/(κ_p − α2p ω²)``, ``κ_p = k_p + iωc_p``: the force each
@@ -231,7 +232,7 @@ def slow_flow_model(params: MultiModeParameters, near: NDArray[np.float64],
             stretch=params.slope.copy(), half_lambda=0.5 * params.lam,
             relative=np.zeros((0, K)), cubic_gain=np.zeros(0),
             wake_gain=0.5 * ws * params.G * on, cl0_sq=params.C_L0 ** 2 * on,
-            wake_phase=-ws * eps * eps / 16.0 * on, wake_tensor=wake_tensor,
+            wake_phase=free_wake_phase_rate(ws, eps) * on, wake_tensor=wake_tensor,
             feedback=(np.eye(K) * (0.5 * params.F * big)
                       + 1j * np.eye(K) * (0.5 * params.A * big ** 2 / ws)) * on,
             wake=params.wake, form=form)
@@ -251,7 +252,7 @@ def slow_flow_model(params: MultiModeParameters, near: NDArray[np.float64],
         stretch=U.T @ params.slope @ U, half_lambda=0.5 * params.lam,
         relative=rho, cubic_gain=3.0 * params.gamma,
         wake_gain=0.5 * ws * params.G * on, cl0_sq=params.C_L0 ** 2 * on,
-        wake_phase=-ws * eps * eps / 16.0 * on, wake_tensor=wake_tensor,
+        wake_phase=free_wake_phase_rate(ws, eps) * on, wake_tensor=wake_tensor,
         feedback=feedback, wake=params.wake, form=form)
 
 
