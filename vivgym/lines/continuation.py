@@ -18,6 +18,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from vivgym.lines.config import Line
+from vivgym.lines.model import band_modes
 from vivgym.lines.simulate import LineResponse, settled_response
 from vivgym.physics.multimode.steady import SteadyState
 
@@ -38,24 +39,25 @@ def carry_over(state: NDArray, modes_from: NDArray, modes_to: NDArray) -> NDArra
     return out
 
 
-def _starts_anew(line: Line, winds: NDArray, modes: int) -> list[float]:
-    """The winds at which a sweep in either direction starts from the seed: the ends, and
-    every point whose band shares no mode with a neighbour's."""
-    from vivgym.lines.model import band_modes
+def _follows(band: NDArray, previous: NDArray | None) -> bool:
+    """Whether a sweep's point on modes ``band`` continues from the last point's modes
+    ``previous`` (``None`` at the first point): they share a mode. Otherwise it starts from
+    the seed."""
+    return previous is not None and bool(np.intersect1d(band, previous).size)
 
-    bands = [set(band_modes(line, float(u), modes).tolist()) for u in winds]
-    out = []
-    for i, u in enumerate(winds):
-        alone = [j for j in (i - 1, i + 1) if 0 <= j < len(winds) and not bands[i] & bands[j]]
-        if i in (0, len(winds) - 1) or alone:
-            out.append(float(u))
-    return out
+
+def _starts_anew(line: Line, winds: NDArray, modes: int) -> list[float]:
+    """The winds at which a sweep in either direction starts from the seed (:func:`_follows`
+    false coming from either neighbour, or no neighbour)."""
+    bands = [band_modes(line, float(u), modes) for u in winds]
+    last = len(winds) - 1
+    return [float(u) for i, u in enumerate(winds)
+            if not _follows(bands[i], bands[i - 1] if i > 0 else None)
+            or not _follows(bands[i], bands[i + 1] if i < last else None)]
 
 
 def _seeded_point(job: tuple[Line, float, int, float]) -> tuple[LineResponse, SteadyState]:
     line, u, modes, decays = job
-    from vivgym.lines.model import band_modes
-
     return settled_response(line, u, modes, decays=decays,
                             numbers=band_modes(line, u, modes))
 
@@ -92,8 +94,6 @@ def slowflow_sweep(line: Line, winds: NDArray, modes: int = 7, decays: float = 4
     Drake span) follow a branch through the hysteresis; coarser ones start anew at each
     point. ``report(i, U)``, if given, is called before each point.
     """
-    from vivgym.lines.model import band_modes
-
     seeded = {} if seeded is None else seeded
     out: list[LineResponse] = []
     state = None
@@ -103,13 +103,13 @@ def slowflow_sweep(line: Line, winds: NDArray, modes: int = 7, decays: float = 4
         if report is not None:
             report(i, float(u))
         new_modes = band_modes(line, float(u), modes)
-        start = None if state is None else carry_over(state, previous_modes, new_modes)
-        if start is None or not np.any(np.abs(start[modes:]) > 0.0):
+        if not _follows(new_modes, previous_modes):
             if float(u) not in seeded:
                 seeded[float(u)] = settled_response(line, float(u), modes, decays=decays,
                                                     numbers=new_modes)
             response, steady = seeded[float(u)]
         else:
+            start = carry_over(state, previous_modes, new_modes)
             response, steady = settled_response(line, float(u), modes, start, follow=True,
                                                 damping_ratio=zeta, decays=decays,
                                                 numbers=new_modes)

@@ -52,26 +52,27 @@ def wind_sweep(line: Line, wind_min: float, wind_max: float, points: int = 25, *
     if not 0.0 < wind_min <= wind_max:
         raise ValueError(f"wind: need 0 < wind_min <= wind_max, got {wind_min}, {wind_max}")
     winds = np.linspace(wind_min, wind_max, points)
-    rows = {"mode": [], "mode_frequency_hz": [], "shedding_hz": [], "y_max_m": [],
-            "y_max_over_d": [], "yb_m": [], "stress_pa": []}
-    reflected: dict[str, list[Any]] = {"y_max_m": [], "y_max_over_d": [], "yb_m": [],
-                                       "stress_pa": []}
+    rows: dict[str, list[Any]] = {"mode": [], "mode_frequency_hz": [], "shedding_hz": []}
+    # the dampers' clamps on the undisturbed wave, and on the wave they reflect
+    clamps = {"energy_balance": "standing_wave"}
+    if line.dampers:
+        clamps["energy_balance_wave_impedance"] = "wave_impedance"
+    balances = {key: {"y_max_m": [], "y_max_over_d": [], "yb_m": [], "stress_pa": []}
+                for key in clamps}
     for u in winds:
         lock = lock_in(line, float(u))
         rows["mode"].append(lock["mode"])
         rows["mode_frequency_hz"].append(lock["frequency_hz"])
         rows["shedding_hz"].append(lock["shedding_hz"])
-        for clamp, into in (("standing_wave", rows), ("wave_impedance", reflected)):
-            if clamp == "wave_impedance" and not line.dampers:
-                continue
+        for key, clamp in clamps.items():
             ebm = energy_balance(line, float(u), clamp=clamp)
-            into["y_max_m"].append(ebm["y_max_m"])
-            into["y_max_over_d"].append(ebm["y_max_m"] / line.diameter)
-            into["yb_m"].append(ebm["yb_m"])
-            into["stress_pa"].append(ebm["stress_pa"])
-    out: dict[str, Any] = {"wind_speed": winds.tolist(), "energy_balance": rows}
-    if line.dampers:  # the dampers' clamps as the wave they reflect moves them
-        out["energy_balance_wave_impedance"] = reflected
+            balance = balances[key]
+            balance["y_max_m"].append(ebm["y_max_m"])
+            balance["y_max_over_d"].append(ebm["y_max_m"] / line.diameter)
+            balance["yb_m"].append(ebm["yb_m"])
+            balance["stress_pa"].append(ebm["stress_pa"])
+    rows.update(balances.pop("energy_balance"))
+    out: dict[str, Any] = {"wind_speed": winds.tolist(), "energy_balance": rows, **balances}
     if models:
         if progress:
             print(f"slow flow: the points that start from rest, {workers} at a time ...",
