@@ -26,7 +26,7 @@ from vivgym.lines.model import LineModel, equivalent_damping_ratio, line_model
 from vivgym.lines.stress import bending_amplitude, poffenberger_swart
 from vivgym.physics.multimode.lawson import MultiModeLawson
 from vivgym.physics.multimode.slowflow import SlowFlowModel, slow_flow_model
-from vivgym.physics.multimode.steady import SteadyState, rotation_rate, steady_state
+from vivgym.physics.multimode.steady import SteadyState, steady_state
 
 __all__ = ["BACKENDS", "LineResponse", "first_damping_ratio", "rom_response", "rom_state",
            "settled_response", "simulate_line", "slowflow_response"]
@@ -111,9 +111,9 @@ def _seed(model: LineModel) -> tuple[NDArray, NDArray]:
     return np.zeros(K, dtype=complex), np.full(K, 0.5 * SEED * free, dtype=complex)
 
 
-Retune = Callable[[LineModel, SlowFlowModel, NDArray, NDArray], LineModel]
-"""``retune(model, flow, z, peak)``: the model to go on with after a window of integration
-(``z`` the state, ``peak`` the window's peak moduli); ``model`` itself when it stands."""
+Retune = Callable[[LineModel, SlowFlowModel, SteadyState], LineModel]
+"""``retune(model, flow, state)``: the model to go on with after a window of integration
+(``state``: the window's peak amplitudes); ``model`` itself when it stands."""
 
 
 def slowflow_response(model: LineModel, start: NDArray | None = None, *, follow: bool = False,
@@ -130,8 +130,8 @@ def slowflow_response(model: LineModel, start: NDArray | None = None, *, follow:
     slowest = flow.slowest_decay_rate
     current = {"model": model, "flow": flow}
 
-    def flow_retune(f: SlowFlowModel, z: NDArray, peak: NDArray) -> SlowFlowModel:
-        new = retune(current["model"], f, z, peak)
+    def flow_retune(f: SlowFlowModel, window: SteadyState) -> SlowFlowModel:
+        new = retune(current["model"], f, window)
         if new is not current["model"]:
             current["model"], current["flow"] = new, line_slow_flow(new)
         return current["flow"]
@@ -144,12 +144,17 @@ def slowflow_response(model: LineModel, start: NDArray | None = None, *, follow:
     response = LineResponse(model=model, y=cable, b=state.b,
                             frequency_hz=model.to_hz(model.params.omega_s + state.nu),
                             steady=state.steady, coherent=state.coherent,
-                            y_max_m=float(2.0 * state.envelope(_grid(model) @ flow.cable)
-                                          * model.line.diameter))
+                            y_max_m=_span_amplitude(model, flow, state))
     return response, state
 
 
-def line_slow_flow(model: LineModel):
+def _span_amplitude(model: LineModel, flow: SlowFlowModel, state: SteadyState) -> float:
+    """The antinode amplitude [m] of a slow-flow state: ``2D`` times its envelope over the
+    span (:meth:`SteadyState.envelope`)."""
+    return float(2.0 * state.envelope(_grid(model) @ flow.cable) * model.line.diameter)
+
+
+def line_slow_flow(model: LineModel) -> SlowFlowModel:
     """The slow flow of a line model: the impedance form when the line has dampers (their
     branches are heavily damped and may resonate in the band), else the modal form."""
     form = "impedance" if model.params.n_absorbers else "modal"
@@ -246,9 +251,9 @@ def _complex_amplitudes(y: NDArray, t: NDArray, omega: float) -> NDArray[np.comp
 
 def first_damping_ratio(line: Line, wind_speed: float | None = None) -> float:
     """The power law's equivalent ratio at the energy balance's amplitude and ``St U/D``: the
-    first guess of :func:`settled_response` (the slow flow's amplitude is within 8 % of the
-    balance's at 4–7 m/s on a bare Drake span, and within a factor 2 below; docs/lines.md
-    §10). ``1e-3`` when the balance has no root."""
+    first guess of :func:`settled_response` (on a bare Drake span the slow flow's
+    single-frequency amplitudes are within 10 % of the balance's, the others within a factor
+    2; docs/lines.md §10). ``1e-3`` when the balance has no root."""
     from vivgym.lines.energy_balance import energy_balance
 
     try:
@@ -325,15 +330,12 @@ def _power_law_ratio(response: LineResponse) -> float:
                                     response.frequency_hz)
 
 
-def _power_law(model: LineModel, flow: SlowFlowModel, z: NDArray, peak: NDArray
-               ) -> LineModel:
-    """:data:`Retune` to the power law's ratio at a window's peak amplitudes (the envelope
-    ``2D max_x Σ_j |Y_j(x)| peak_j`` of modes at their own frequencies), at the cable's
-    rotation frequency."""
-    K = flow.modes
+def _power_law(model: LineModel, flow: SlowFlowModel, window: SteadyState) -> LineModel:
+    """:data:`Retune` to the power law's ratio at a window's peak amplitudes (their envelope
+    over the span) and the cable's rotation frequency."""
     line = model.line
-    y = 2.0 * float(np.max(np.abs(_grid(model) @ flow.cable) @ peak[:K])) * line.diameter
-    f = model.to_hz(model.params.omega_s + rotation_rate(flow, z))
+    y = _span_amplitude(model, flow, window)
+    f = model.to_hz(model.params.omega_s + window.nu)
     zeta = equivalent_damping_ratio(line, max(y, 1e-6 * line.diameter), f)
     if abs(math.log(zeta / model.damping_ratio)) <= _RETUNE_TOL:
         return model

@@ -389,10 +389,9 @@ def dense_pattern(K: int, n: int) -> tuple[NDArray[np.int64], ...]:
 
 
 @numba.njit(cache=True)
-def _rhs(x: NDArray, p: NDArray, K: int, n: int, pattern: tuple) -> NDArray:
+def _rhs(x: NDArray, p: NDArray, K: int, n: int, pattern: tuple, work: NDArray) -> NDArray:
     out = np.empty_like(x)
     tmp = np.empty_like(x)
-    work = np.empty((K * (K + 1) // 2 + K + 1, x.shape[1]))
     linear_terms(x, p, out, x.shape[1], K, n)
     cubic_terms(x, p, tmp, x.shape[1], K, n, pattern, work, p, sparse_row_triple)
     out += tmp
@@ -409,7 +408,8 @@ def rhs(x: ArrayLike, p: ArrayLike, K: int, n: int) -> NDArray[np.float64]:
     p2 = with_zero_row(np.ascontiguousarray(p.reshape((p.shape[0], -1))))
     if p2.shape[1] != x2.shape[1]:
         p2 = np.ascontiguousarray(np.broadcast_to(p2, (p2.shape[0], x2.shape[1])))
-    return _rhs(x2, p2, K, n, dense_pattern(K, n)).reshape(x.shape)
+    work = np.empty((work_size(K), x2.shape[1]))
+    return _rhs(x2, p2, K, n, dense_pattern(K, n), work).reshape(x.shape)
 
 
 def linear_matrix(p: NDArray, K: int, n: int) -> NDArray[np.float64]:

@@ -25,8 +25,8 @@ from numpy.typing import NDArray
 
 from vivgym.physics.multimode.slowflow import SlowFlowModel, slow_rhs
 
-__all__ = ["SteadyState", "relative_equilibrium", "rotation_rate", "settle",
-           "single_mode_states", "steady_state"]
+__all__ = ["SteadyState", "relative_equilibrium", "settle", "single_mode_states",
+           "steady_state"]
 
 _A = np.array([[0, 0, 0, 0, 0, 0],
                [1 / 5, 0, 0, 0, 0, 0],
@@ -182,12 +182,6 @@ def _rate(z: NDArray, args: tuple) -> float:
                  / max(np.vdot(z[:len(z) // 2], z[:len(z) // 2]).real, 1e-300))
 
 
-def rotation_rate(model: SlowFlowModel, z: NDArray) -> float:
-    """The cable's mean rotation rate at ``z`` in the frame of ``ω̄_s``: its response frequency
-    is ``ω̄_s`` plus this (that of the largest modes for a multi-frequency state)."""
-    return _rate(np.asarray(z, dtype=np.complex128), model.arrays())
-
-
 def relative_equilibrium(model: SlowFlowModel, z: NDArray, nu: float | None = None,
                          *, iterations: int = 30) -> tuple[NDArray, float, bool, bool]:
     """Newton from ``z = (A, B)`` (complex, ``2K``) to a relative equilibrium.
@@ -244,8 +238,8 @@ def settle(model: SlowFlowModel, z: NDArray, duration: float, h: float | None = 
 
 def steady_state(model: SlowFlowModel, z0: NDArray, *, follow: bool = False,
                  max_time: float | None = None, tol: float = 5e-3,
-                 retune: Callable[[SlowFlowModel, NDArray, NDArray], SlowFlowModel] | None
-                 = None) -> SteadyState:
+                 retune: Callable[[SlowFlowModel, SteadyState], SlowFlowModel] | None = None
+                 ) -> SteadyState:
     """The state the slow flow settles on from ``z0 = (A, B)``.
 
     Parameters
@@ -264,8 +258,9 @@ def steady_state(model: SlowFlowModel, z0: NDArray, *, follow: bool = False,
         the last window's peaks (modes at their own frequencies beat: the instantaneous
         ``|A_j|`` swing within a window, their peaks do not).
     retune : callable, optional
-        ``retune(model, z, peak)`` after each window of the integration whose peaks are
-        within 10 % of the last window's: the flow to go on with (an amplitude-dependent
+        ``retune(model, state)`` after each window of the integration whose peaks are
+        within 10 % of the last window's (``state``: the window's peaks as a multi-frequency
+        state): the flow to go on with (an amplitude-dependent
         damping, say); the state is steady only once it returns ``model`` itself.
     """
     K = model.modes
@@ -297,7 +292,8 @@ def steady_state(model: SlowFlowModel, z0: NDArray, *, follow: bool = False,
                 return SteadyState(root[:K], root[K:], nu, True, True, t)
         change = np.linalg.norm(peak - previous) / max(np.linalg.norm(peak), 1e-300)
         # retuned once the transient is over (within 10 % of the last window)
-        same = retune is None or change > 0.1 or (new := retune(model, z, peak)) is model
+        same = (retune is None or change > 0.1
+                or (new := retune(model, _peaks(z, peak, args, t, False))) is model)
         if same and change <= tol:
             return _peaks(z, peak, args, t, True)
         if not same:
