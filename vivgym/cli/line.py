@@ -10,6 +10,7 @@ import sys
 from vivgym.cli.args import float_in, int_in, print_json
 from vivgym.errors import ConfigError
 from vivgym.lines.config import LIMITS
+from vivgym.lines.energy_balance import CLAMP_MOTIONS
 from vivgym.lines.modes import MAX_MODES
 
 __all__ = ["add_parser"]
@@ -175,8 +176,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--wind", type=float_in(low, high), default=None,
                    help=f"wind speed in m/s, {low:g} to {high:g} (default: the file's)")
     p.add_argument("--json", action="store_true", help="print JSON")
-    p.add_argument("--clamp", choices=("standing_wave", "wave_impedance"),
-                   default="standing_wave",
+    p.add_argument("--clamp", choices=CLAMP_MOTIONS, default=CLAMP_MOTIONS[0],
                    help="a damper's clamp moves with the undisturbed standing wave (default, "
                         "the usual form) or as the wave it reflects makes it")
     p.set_defaults(run=_ebm)
@@ -205,9 +205,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help="add the ROM at each point, started from the rising sweep's state")
     p.add_argument("--energy-balance-only", action="store_true",
                    help="skip the dynamic models (milliseconds instead of seconds)")
-    p.add_argument("--workers", type=int_in(1, 64), default=_cores(),
+    cores = _cores()
+    p.add_argument("--workers", type=int_in(1, 64), default=cores,
                    help="processes for the points the slow flow starts from rest, 1 to 64 "
-                        f"(default {_cores()}: this machine's cores)")
+                        f"(default {cores}: this machine's cores)")
     p.add_argument("--plot", default=None, help="write a PNG of amplitude and stress here")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(run=_sweep)

@@ -25,7 +25,8 @@ At the shedding frequency ``f = St U / D`` the conductor vibrates at the amplitu
       X = 2y / (|1 − iq| + |1 + iq|)
 
   ``S → 0`` gives back ``y |sin k x_d|``; a branch at resonance, ``|S| ≫ Z₀``, pins the
-  clamp (``X ≈ y Z₀/|S|``), which the dynamic models show (docs/lines.md §10).
+  clamp (``X ≈ y Z₀/|S|``; docs/lines.md §4, §10). A damper on a node of the wave
+  (``sin k x_d = 0``) does not move either way.
 
 The root is bracketed on ``0 < y ≤ 1.05 D``, where ``fnc`` has fallen below zero.
 """
@@ -79,7 +80,7 @@ def clamp_motion(line: Line, damper: Damper, y: float, frequency: float,
     omega = 2.0 * math.pi * frequency
     k = omega * math.sqrt(line.mass / line.tension)
     sine = math.sin(k * damper.position)
-    if clamp == "standing_wave":
+    if clamp == "standing_wave" or sine == 0.0:
         return y * abs(sine)
     q = dynamic_stiffness(damper, frequency) / (omega * math.sqrt(line.tension * line.mass))
     q += math.cos(k * damper.position) / sine
