@@ -16,6 +16,7 @@ from vivgym.lines.config import load_line
 from vivgym.lines.dampers import model_absorbers
 from vivgym.lines.model import line_model
 from vivgym.lines.modes import tension_parameter
+from vivgym.lines.simulate import line_slow_flow
 from vivgym.params import Absorber
 from vivgym.physics import rom
 from vivgym.physics import slowflow as sf
@@ -23,7 +24,12 @@ from vivgym.physics.basis import modal_basis
 from vivgym.physics.modes import mode_shape, natural_frequencies, sine_mode
 from vivgym.physics.multimode import equations as mm
 from vivgym.physics.multimode.basis import multimode_basis, sine_integrals
-from vivgym.physics.multimode.lawson import MultiModeLawson
+from vivgym.physics.multimode.lawson import PER_COLUMN, SHARED, SINE, MultiModeLawson
+from vivgym.physics.multimode.sine_wake import (
+    sine_mode_numbers,
+    sine_wake_sum,
+    sine_wake_tables,
+)
 from vivgym.physics.multimode.slowflow import slow_flow_model, slow_rhs
 from vivgym.resources import CONFIG_ROOT
 
@@ -197,13 +203,63 @@ def _dense_lawson(vector, K, n, h, x0, steps):
     return np.array(out)
 
 
+@pytest.mark.parametrize("numbers", [[97, 98, 99, 100, 101, 102, 103], [1, 2, 3, 5, 8, 13],
+                                     [40], [2, 7, 9, 30]])
+def test_sine_wake_series_is_the_quartic_tensor(numbers):
+    """The cosine series of ``Q²`` gives ``Σ_mjk W_imjk q_j q_k q̇_m`` of the closed-form
+    tensor (the δ formula of :func:`sine_integrals`, itself checked against quadrature) to
+    round-off, for consecutive high modes and for low ones where ``n_i = n_j + n_k + n_l``
+    terms appear; and the check that a parameter vector is on this basis accepts the sine
+    basis and rejects a changed tensor."""
+    K = len(numbers)
+    W = sine_integrals(numbers)["quartic"]
+    rng = np.random.default_rng(K)
+    x = rng.normal(size=(4 * K, 5))
+    q, qd = x[2 * K::2], x[2 * K + 1::2]
+    expected = np.einsum("imjk,jb,kb,mb->ib", W, q, q, qd)
+    out = np.zeros_like(x)
+    work = np.empty((mm.work_size(K), 5))
+    sine_wake_sum(x, sine_wake_tables(np.array(numbers)), (), work, out, 5, K)
+    assert np.allclose(out[2 * K + 1::2], expected, rtol=0, atol=1e-13 * np.abs(expected).max())
+    assert np.abs(expected).max() > 0.01
+    lay = mm.parameter_layout(K, 0)
+    vector = np.zeros(lay["size"])
+    vector[lay["slope"]:lay["slope"] + K * K] = np.diag((np.pi * np.array(numbers)) ** 2).ravel()
+    vector[lay["wake"]:lay["absorbers"]] = mm.wake_block(np.eye(K), W)
+    assert np.array_equal(sine_mode_numbers(vector, K, lay), numbers)
+    vector[lay["wake"]] *= 1.0 + 1e-9
+    assert sine_mode_numbers(vector, K, lay) is None
+
+
+def test_slow_flow_wake_series_is_the_tensor_sum():
+    """On a bare span's sine basis the slow flow sums its wake by the cosine series; its
+    right-hand side equals the sum over the tensor's entries to round-off."""
+    line = load_line(CONFIG_ROOT / "lines" / "drake_300m.yaml")
+    model = line_model(line, 3.0, 7, damping_ratio=2.5e-4)
+    flow = line_slow_flow(model)
+    assert flow.sine_numbers is not None
+    assert np.array_equal(flow.sine_numbers, model.basis.modes)
+    tensor = dataclasses.replace(flow, sine_numbers=None)
+    assert len(tensor.arrays()[8]) == 310 and len(flow.arrays()[8]) == 0
+    rng = np.random.default_rng(5)
+    z = rng.normal(size=14) + 1j * rng.normal(size=14)
+    out = []
+    for f in (flow, tensor):
+        da, db = np.empty(7, dtype=complex), np.empty(7, dtype=complex)
+        slow_rhs(z[:7], z[7:], *f.arrays(), da, db)
+        out.append(np.concatenate([da, db]))
+    assert np.max(np.abs(out[0] - out[1])) <= 1e-13 * np.max(np.abs(out[1]))
+    assert np.max(np.abs(out[1][7:])) > 0.1
+
+
 @pytest.mark.parametrize("shared_wake", [True, False])
 @pytest.mark.parametrize("name", ["drake_300m", "drake_300m_damper"])
 def test_sparse_kernel_is_the_dense_lawson_step(name, shared_wake):
     """Seven modes near mode 97 at 3 m/s: without dampers the kernel skips the exact zeros of
-    ``E`` and of the cubic coefficients, with dampers nothing is zero; either way the
-    trajectory is the dense computation's to round-off over 300 steps (15 periods), for a
-    batch sharing one wake tensor and for one whose columns differ."""
+    ``E`` and of the cubic coefficients and sums the wake over the sine basis's cosine series,
+    with dampers nothing is zero; either way the trajectory is the dense computation's to
+    round-off over 300 steps (15 periods), for a batch sharing one wake tensor and for one
+    whose columns differ (then summed over the tensor per column)."""
     line = load_line(CONFIG_ROOT / "lines" / f"{name}.yaml")
     params = line_model(line, 3.0, 7, damping_ratio=2.5e-4).params
     K, n = params.modes, params.n_absorbers
@@ -214,7 +270,8 @@ def test_sparse_kernel_is_the_dense_lawson_step(name, shared_wake):
     x0[:, 2 * K:4 * K:2] = 0.1 * rng.normal(size=(2, K))
     x0[:, 0:2 * K:2] = 1e-4 * rng.normal(size=(2, K))
     batch = MultiModeLawson(vectors, K, n)
-    assert batch.sparse == (n == 0) and batch.shared_wake == shared_wake
+    form = (PER_COLUMN if not shared_wake else SHARED if n else SINE)
+    assert batch.sparse == (n == 0) and batch.wake_form == form
     if n == 0:  # the exact zeros are skipped: 310 of 1372 wake coefficients are kept
         assert batch._pattern[4].size < mm.dense_pattern(K, n)[4].size / 3
     reference = np.stack([_dense_lawson(vectors[c], K, n, batch.h[c], x0[c], 300)
@@ -226,6 +283,13 @@ def test_sparse_kernel_is_the_dense_lawson_step(name, shared_wake):
         return np.max(np.abs(batch.advance(x0, 300, stride=1)[1] - reference) / scale)
 
     assert error() <= 1e-12
+    if form == SINE:  # the comparison sees one of the series' weights changed by 1e-6
+        tables = list(batch._wake)
+        tables[3] = tables[3].copy()
+        tables[3][0, 1, 0] *= 1.0 + 1e-6
+        batch._wake = tuple(tables)
+        assert not error() <= 1e-9
+        return
     # the comparison sees a single dropped coefficient (the error may even be NaN: without it
     # the wake can diverge)
     slope_at, slope_rows, stretch_at, stretch_rows, wake_at, wake_rows = batch._pattern

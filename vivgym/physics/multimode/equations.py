@@ -34,7 +34,12 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from vivgym.params import System
-from vivgym.physics.linalg import sparse_row_dot, sparse_row_triple, sparse_rows
+from vivgym.physics.linalg import (
+    sparse_row_dot,
+    sparse_row_triple,
+    sparse_row_triple_shared,
+    sparse_rows,
+)
 from vivgym.physics.multimode.basis import MultiModeBasis
 
 __all__ = [
@@ -49,8 +54,11 @@ __all__ = [
     "pair_products",
     "parameter_layout",
     "rhs",
+    "shared_tensor_wake",
     "state_size",
     "system_parameters",
+    "tensor_wake",
+    "wake_block",
     "with_zero_row",
     "work_size",
 ]
@@ -171,10 +179,8 @@ class MultiModeParameters:
                              ("lift", inv_mass @ self.lift), ("stretch", inv_mass @ self.slope),
                              ("slope", self.slope)):
             out[lay[name]:lay[name] + K * K] = matrix.ravel()
-        wake = np.einsum("im,mjkl->iljk", np.linalg.inv(self.overlap), self.quartic)
-        rows, cols = np.triu_indices(K)
-        doubled = np.where(rows == cols, 1.0, 2.0)
-        out[lay["wake"]:lay["absorbers"]] = (wake[:, :, rows, cols] * doubled).ravel()
+        out[lay["wake"]:lay["absorbers"]] = wake_block(np.linalg.inv(self.overlap),
+                                                      self.quartic)
         for p in range(n):
             base = lay["absorbers"] + lay["stride"] * p
             yp = self.y_absorbers[p]
@@ -183,6 +189,14 @@ class MultiModeParameters:
             out[base + 2 * K:base + 2 * K + 4] = [1.0 / self.alpha2[p], self.k[p],
                                                   self.gamma[p], self.c[p]]
         return out
+
+
+def wake_block(inv_overlap: NDArray, quartic: NDArray) -> NDArray[np.float64]:
+    """The wake tensor's block of the parameter vector: ``(B⁻¹W)_{i l (jk)}`` over pairs
+    ``j ≤ k`` (off-diagonal pairs doubled), flattened row-major (:func:`parameter_layout`)."""
+    wake = np.einsum("im,mjkl->iljk", inv_overlap, quartic)
+    rows, cols = np.triu_indices(quartic.shape[0])
+    return (wake[:, :, rows, cols] * np.where(rows == cols, 1.0, 2.0)).ravel()
 
 
 def multimode_parameters(basis: MultiModeBasis, *, s: float, lam: float, mu: float,
@@ -318,20 +332,50 @@ def pair_products(x: NDArray, out: NDArray, columns: int, K: int) -> None:
 
 
 @numba.njit(cache=True, inline="always")
+def _tensor_wake(x: NDArray, c: NDArray, pattern: tuple, work: NDArray, out: NDArray,
+                 columns: int, K: int, row_sum) -> None:
+    pair_products(x, work, columns, K)
+    wake_at, wake_rows = pattern[4], pattern[5]
+    for i in range(K):
+        saturation = out[2 * K + 2 * i + 1]
+        for b in range(columns):
+            saturation[b] = 0.0
+        row_sum(c, wake_at, wake_rows, work, x, i, saturation, columns)
+
+
+@numba.njit(cache=True, inline="always")
+def tensor_wake(x: NDArray, c: NDArray, pattern: tuple, work: NDArray, out: NDArray,
+                columns: int, K: int) -> None:
+    """``out[2K + 2i + 1] = Σ_(m, jk) (B⁻¹W)_{i m (jk)} q_j q_k q̇_m`` over the nonzero
+    coefficients of :func:`cubic_pattern`, read per column from ``c`` (``p`` itself): a
+    ``wake_form`` of :func:`cubic_terms`."""
+    _tensor_wake(x, c, pattern, work, out, columns, K, sparse_row_triple)
+
+
+@numba.njit(cache=True, inline="always")
+def shared_tensor_wake(x: NDArray, c: NDArray, pattern: tuple, work: NDArray, out: NDArray,
+                       columns: int, K: int) -> None:
+    """As :func:`tensor_wake` with the tensor the same for every column: ``c`` one column of
+    ``p`` (shape ``(P + 1,)``)."""
+    _tensor_wake(x, c, pattern, work, out, columns, K, sparse_row_triple_shared)
+
+
+@numba.njit(cache=True, inline="always")
 def cubic_terms(x: NDArray, p: NDArray, out: NDArray, columns: int, K: int, n: int,
-                pattern: tuple, work: NDArray, wake: NDArray, wake_sum) -> None:
+                pattern: tuple, work: NDArray, wake: object, wake_form) -> None:
     """Write the cubic part of ``ẋ`` (stretching, absorber cubic springs, wake saturation;
     layout as :func:`linear_terms`). Only the velocity rows are nonzero.
 
     ``p`` (shape ``(P + 1, C)``) ends in a row of zeros (:func:`with_zero_row`);
     ``pattern`` holds the tables of :func:`cubic_pattern` (sums over them skip exact zeros
-    only); ``work`` is scratch of shape ``(K(K+1)/2 + K + 1, C)``. The wake tensor is read
-    from ``wake`` by ``wake_sum``: ``p`` itself with
-    :func:`~vivgym.physics.linalg.sparse_row_triple`, or, when it is the same for every
-    column (one basis for the batch), one column of ``p`` (shape ``(P + 1,)``) with
-    :func:`~vivgym.physics.linalg.sparse_row_triple_shared`.
+    only); ``work`` is scratch of :func:`work_size` rows. The wake saturation's sums
+    ``Σ W q q q̇`` are written by ``wake_form(x, wake, pattern, work, out, columns, K)``:
+    :func:`tensor_wake` with ``wake = p``, :func:`shared_tensor_wake` with one column of
+    ``p`` when the tensor is the same for the whole batch, or, on a sine basis,
+    :func:`~vivgym.physics.multimode.sine_wake.sine_wake_sum` with its tables.
     """
-    slope_at, slope_rows, stretch_at, stretch_rows, wake_at, wake_rows = pattern
+    slope_at, slope_rows, stretch_at, stretch_rows = pattern[0], pattern[1], pattern[2], \
+        pattern[3]
     pairs = K * (K + 1) // 2
     ab = 7 + 5 * K * K + K * K * pairs
     stride = 2 * K + 4
@@ -366,20 +410,18 @@ def cubic_terms(x: NDArray, p: NDArray, out: NDArray, columns: int, K: int, n: i
                 out[2 * i + 1, b] -= p[base + K + i, b] * reaction
             out[va + 2 * m, b] = 0.0
             out[va + 2 * m + 1, b] = reaction * p[base + 2 * K, b]
-    pair_products(x, work, columns, K)
+    wake_form(x, wake, pattern, work, out, columns, K)  # the stretching's work is done
     for i in range(K):
         saturation = out[wq + 2 * i + 1]
         for b in range(columns):
             out[wq + 2 * i, b] = 0.0
-            saturation[b] = 0.0
-        wake_sum(wake, wake_at, wake_rows, work, x, i, saturation, columns)
-        for b in range(columns):
             saturation[b] = -p[0, b] * p[2, b] * saturation[b] + p[4, b] * out[2 * i + 1, b]
 
 
 def work_size(K: int) -> int:
-    """Rows of :func:`cubic_terms`' scratch."""
-    return _pairs(K) + K + 1
+    """Rows of :func:`cubic_terms`' scratch: the pair products, ``S y`` and ``yᵀSy``, or the
+    ``K² + 1`` frequencies of the sine basis's wake form, whichever is more."""
+    return max(_pairs(K) + K + 1, K * K + 1)
 
 
 @lru_cache(maxsize=64)
@@ -393,7 +435,7 @@ def _rhs(x: NDArray, p: NDArray, K: int, n: int, pattern: tuple, work: NDArray) 
     out = np.empty_like(x)
     tmp = np.empty_like(x)
     linear_terms(x, p, out, x.shape[1], K, n)
-    cubic_terms(x, p, tmp, x.shape[1], K, n, pattern, work, p, sparse_row_triple)
+    cubic_terms(x, p, tmp, x.shape[1], K, n, pattern, work, p, tensor_wake)
     out += tmp
     return out
 

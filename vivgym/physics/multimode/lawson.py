@@ -17,8 +17,11 @@ of ``d``) and the cubic terms sum only their nonzero coefficients
 dense and ``E`` is the dense product of the single-mode ROM. Either way the arithmetic is the
 dense computation's, less terms that are exactly zero, so results agree to round-off
 (``tests/test_multimode.py``). The wake tensor depends on the basis alone; when it is the same
-for every trajectory of the batch it is read once per entry instead of once per column. Batches
-come in chunks of 16 or 64 columns so that LLVM vectorises the loops over them.
+for every trajectory of the batch it is read once per entry instead of once per column, and on
+the sine basis of a bare span the saturation is not summed over the tensor at all but over the
+cosine series of ``Q²`` (:mod:`vivgym.physics.multimode.sine_wake`: 2K² + K(K+1) products
+instead of the tensor's 310 nonzero entries for seven modes). Batches come in chunks of 16 or 64
+columns so that LLVM vectorises the loops over them.
 """
 
 from __future__ import annotations
@@ -29,22 +32,19 @@ import numba
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from vivgym.physics.linalg import (
-    expm_batch,
-    sparse_row_dot,
-    sparse_row_triple,
-    sparse_row_triple_shared,
-    sparse_rows,
-)
+from vivgym.physics.linalg import expm_batch, sparse_row_dot, sparse_rows
 from vivgym.physics.multimode.equations import (
     cubic_pattern,
     cubic_terms,
     linear_matrix,
     parameter_layout,
+    shared_tensor_wake,
     state_size,
+    tensor_wake,
     with_zero_row,
     work_size,
 )
+from vivgym.physics.multimode.sine_wake import sine_mode_numbers, sine_wake_sum, sine_wake_tables
 from vivgym.physics.rom.lawson import (
     _FAST,
     DEFAULT_STEPS_PER_PERIOD,
@@ -55,14 +55,20 @@ from vivgym.physics.rom.lawson import (
     lawson_step,
 )
 
-__all__ = ["MultiModeLawson", "propagator_rows"]
+__all__ = ["PER_COLUMN", "SHARED", "SINE", "MultiModeLawson", "propagator_rows"]
+
+
+PER_COLUMN, SHARED, SINE = 0, 1, 2
+"""How the kernels evaluate the wake saturation (:func:`~vivgym.physics.multimode.equations.
+cubic_terms`' ``wake_form``): the tensor read per column, the tensor shared by the batch, or
+the sine basis's cosine series (:mod:`vivgym.physics.multimode.sine_wake`)."""
 
 
 @numba.njit(cache=True, inline="always")
 def _cubic(x: NDArray, p: NDArray, out: NDArray, width: int, dims: tuple) -> None:
     """:func:`cubic_terms` in the form :func:`lawson_step` calls, the wake tensor per column
-    (``dims = (K, n, pattern, work)``)."""
-    cubic_terms(x, p, out, width, dims[0], dims[1], dims[2], dims[3], p, sparse_row_triple)
+    (``dims = (K, n, pattern, work, …)``)."""
+    cubic_terms(x, p, out, width, dims[0], dims[1], dims[2], dims[3], p, tensor_wake)
 
 
 @numba.njit(cache=True, inline="always")
@@ -71,7 +77,14 @@ def _cubic_shared_wake(x: NDArray, p: NDArray, out: NDArray, width: int, dims: t
     """As :func:`_cubic` with the wake tensor the same for the whole batch, one column of
     ``p`` (``dims = (K, n, pattern, work, wake)``)."""
     cubic_terms(x, p, out, width, dims[0], dims[1], dims[2], dims[3], dims[4],
-                sparse_row_triple_shared)
+                shared_tensor_wake)
+
+
+@numba.njit(cache=True, inline="always")
+def _cubic_sine(x: NDArray, p: NDArray, out: NDArray, width: int, dims: tuple) -> None:
+    """As :func:`_cubic` on a sine basis, the saturation by its cosine series
+    (``dims = (K, n, pattern, work, tables)``, :func:`sine_wake_tables`)."""
+    cubic_terms(x, p, out, width, dims[0], dims[1], dims[2], dims[3], dims[4], sine_wake_sum)
 
 
 @numba.njit(cache=True, inline="always", fastmath=_FAST)
@@ -123,17 +136,19 @@ def _dense_chunk(e: tuple, c: int) -> NDArray:
     return e[0][c]
 
 
-def _make_kernel(width: int, K: int, n: int, sparse: bool, shared_wake: bool):
+def _make_kernel(width: int, K: int, n: int, sparse: bool, wake_form: int):
     """The parallel chunk loop for ``width`` columns, ``K`` modes and ``n`` absorbers, with
-    ``E`` as sparse rows or dense and the wake tensor per column or shared. All five are
-    closure constants (constant loop bounds; the branches on ``sparse`` and ``shared_wake``
-    are pruned before typing) and the kernel calls module functions only, so that numba
-    caches each combination on disk."""
+    ``E`` as sparse rows or dense and the wake saturation in ``wake_form`` (:data:`SINE` …).
+    All are closure constants (constant loop bounds; the branches on ``sparse``, ``shared``
+    and ``sine`` are pruned before typing) and the kernel calls module functions only, so
+    that numba caches each combination on disk."""
     d = 4 * K + 2 * n
     rows = work_size(K)
+    shared = wake_form == SHARED
+    sine = wake_form == SINE
 
     @numba.njit(cache=True, parallel=True, fastmath=_FAST)
-    def kernel(x: NDArray, p: NDArray, e: tuple, h: NDArray, pattern: tuple, wake: NDArray,
+    def kernel(x: NDArray, p: NDArray, e: tuple, h: NDArray, pattern: tuple, wake: object,
                n_steps: int, stride: int, records: NDArray) -> None:
         for c in numba.prange(x.shape[0]):
             w = np.empty((8, d, width), dtype=x.dtype)
@@ -148,13 +163,19 @@ def _make_kernel(width: int, K: int, n: int, sparse: bool, shared_wake: bool):
             countdown = stride
             for _ in range(n_steps):
                 if sparse:
-                    if shared_wake:
+                    if sine:
+                        lawson_step(xc, p[c], ec, h[c], w, width, d, _cubic_sine, dims,
+                                    _sparse_propagate, _sparse_propagate_velocity)
+                    elif shared:
                         lawson_step(xc, p[c], ec, h[c], w, width, d, _cubic_shared_wake, dims,
                                     _sparse_propagate, _sparse_propagate_velocity)
                     else:
                         lawson_step(xc, p[c], ec, h[c], w, width, d, _cubic, dims,
                                     _sparse_propagate, _sparse_propagate_velocity)
-                elif shared_wake:
+                elif sine:
+                    lawson_step(xc, p[c], ec, h[c], w, width, d, _cubic_sine, dims, _matvec,
+                                _velocity_matvec)
+                elif shared:
                     lawson_step(xc, p[c], ec, h[c], w, width, d, _cubic_shared_wake, dims,
                                 _matvec, _velocity_matvec)
                 else:
@@ -170,7 +191,7 @@ def _make_kernel(width: int, K: int, n: int, sparse: bool, shared_wake: bool):
     return kernel
 
 
-_KERNELS: dict[tuple[int, int, int, bool, bool], object] = {}
+_KERNELS: dict[tuple[int, int, int, bool, int], object] = {}
 
 
 def _chunk_width(batch: int) -> int:
@@ -197,8 +218,11 @@ class MultiModeLawson:
     sparse : bool
         ``E`` is applied as sparse rows (it has exact zeros in every trajectory, e.g. without
         absorbers), else as the dense product.
-    shared_wake : bool
-        Every trajectory has the same wake tensor, stored once.
+    wake_form : int
+        How the wake saturation is summed: :data:`SINE` on a sine basis (the bare span's
+        modes, :func:`~vivgym.physics.multimode.sine_wake.sine_mode_numbers`), else
+        :data:`SHARED` when every trajectory has the same wake tensor (stored once), else
+        :data:`PER_COLUMN`.
     """
 
     params: NDArray
@@ -234,8 +258,13 @@ class MultiModeLawson:
         self._pattern = cubic_pattern(params, self.modes, self.n_absorbers)
         lay = parameter_layout(self.modes, self.n_absorbers)
         tensor = params[:, lay["wake"]:lay["absorbers"]]
-        self.shared_wake = bool(np.all(tensor == tensor[0]))
-        self._wake = with_zero_row(params[0])
+        numbers = sine_mode_numbers(params, self.modes, lay)
+        if numbers is not None:
+            self.wake_form, self._wake = SINE, sine_wake_tables(numbers)
+        elif np.all(tensor == tensor[0]):
+            self.wake_form, self._wake = SHARED, with_zero_row(params[0])
+        else:
+            self.wake_form, self._wake = PER_COLUMN, with_zero_row(params[0])
         self._h = _chunk(coefficients, width)
         e = expm_batch(half)
         values, at, rows = propagator_rows(e)
@@ -268,7 +297,7 @@ class MultiModeLawson:
                              f"got {x.shape}")
         if n_steps < 0 or stride < 0:
             raise ValueError("n_steps and stride must be >= 0")
-        key = (self._width, self.modes, self.n_absorbers, self.sparse, self.shared_wake)
+        key = (self._width, self.modes, self.n_absorbers, self.sparse, self.wake_form)
         if key not in _KERNELS:
             _KERNELS[key] = _make_kernel(*key)
         xc = _chunk(x, self._width)

@@ -38,6 +38,12 @@ import numpy as np
 from numpy.typing import NDArray
 
 from vivgym.physics.multimode.equations import MultiModeParameters
+from vivgym.physics.multimode.sine_wake import (
+    NO_SERIES,
+    basis_sine_numbers,
+    series_contraction,
+    sine_wake_tables,
+)
 
 __all__ = ["SlowFlowModel", "absorber_dynamic_stiffness", "coupled_modes",
            "free_wake_phase_rate", "slow_flow_model", "slow_rhs"]
@@ -79,6 +85,10 @@ class SlowFlowModel:
         Van der Pol wake on.
     form : str
         ``"modal"`` or ``"impedance"`` (:func:`slow_flow_model`).
+    sine_numbers : ndarray of int, shape (K,), optional
+        The mode numbers when the basis is the bare span's sines: the wake saturation is
+        then summed by the cosine series of :mod:`vivgym.physics.multimode.sine_wake`
+        instead of over the tensor's entries.
     """
 
     omegas: NDArray[np.float64]
@@ -100,6 +110,7 @@ class SlowFlowModel:
     feedback: NDArray[np.complex128]
     wake: bool
     form: str = "modal"
+    sine_numbers: NDArray[np.int64] | None = None
 
     @property
     def modes(self) -> int:
@@ -129,13 +140,22 @@ class SlowFlowModel:
                 np.ascontiguousarray(self.stretch), np.ascontiguousarray(self.relative),
                 self.cubic_gain * 1.0,
                 np.array([self.wake_gain, self.cl0_sq, self.wake_phase, self.half_lambda]),
-                *self._sparse_wake(), np.ascontiguousarray(self.feedback))
+                *self._sparse_wake(), np.ascontiguousarray(self.feedback), *self._series())
+
+    def _series(self) -> tuple[tuple, float]:
+        """The cosine-series tables of a sine basis and their factor ``4`` (``4 B⁻¹W``, ``B =
+        I``), or empty tables."""
+        if self.sine_numbers is None:
+            return NO_SERIES, 0.0
+        return sine_wake_tables(self.sine_numbers), 4.0 if self.wake else 0.0
 
     def _sparse_wake(self) -> tuple[NDArray[np.int64], NDArray[np.float64]]:
         """The wake tensor's entries ``(i, j ≤ k, m)`` above round-off (pairs ``j < k``
         doubled): most vanish for modes near a sine (``W_ijkl`` is nonzero only where
-        ``i ± j ± k ± l = 0`` for sines)."""
+        ``i ± j ± k ± l = 0`` for sines); none on a sine basis (:meth:`_series`)."""
         K = self.modes
+        if self.sine_numbers is not None:
+            return np.zeros((0, 4), dtype=np.int64), np.zeros(0)
         t = self.wake_tensor
         cut = 1e-13 * max(float(np.max(np.abs(t))), 1e-300)
         i, j, k, m = np.meshgrid(*(np.arange(K),) * 4, indexing="ij")
@@ -216,6 +236,7 @@ def slow_flow_model(params: MultiModeParameters, near: NDArray[np.float64],
     eps = params.G * params.C_L0 ** 2
     wake_tensor = 4.0 * np.einsum("im,mjkl->ijkl", np.linalg.inv(params.overlap),
                                   params.quartic) * on
+    sine = basis_sine_numbers(params.slope, params.overlap, params.quartic)
     if form == "impedance":
         if np.any(params.gamma != 0.0):
             raise ValueError("form: 'impedance' needs linear absorbers (gamma = 0)")
@@ -235,7 +256,7 @@ def slow_flow_model(params: MultiModeParameters, near: NDArray[np.float64],
             wake_phase=free_wake_phase_rate(ws, eps) * on, wake_tensor=wake_tensor,
             feedback=(np.eye(K) * (0.5 * params.F * big)
                       + 1j * np.eye(K) * (0.5 * params.A * big ** 2 / ws)) * on,
-            wake=params.wake, form=form)
+            wake=params.wake, form=form, sine_numbers=sine)
     if form != "modal":
         raise ValueError(f"form: must be 'modal' or 'impedance', got {form!r}")
     omegas, masses, U, phi = coupled_modes(params, np.asarray(near, dtype=float))
@@ -253,18 +274,19 @@ def slow_flow_model(params: MultiModeParameters, near: NDArray[np.float64],
         relative=rho, cubic_gain=3.0 * params.gamma,
         wake_gain=0.5 * ws * params.G * on, cl0_sq=params.C_L0 ** 2 * on,
         wake_phase=free_wake_phase_rate(ws, eps) * on, wake_tensor=wake_tensor,
-        feedback=feedback, wake=params.wake, form=form)
+        feedback=feedback, wake=params.wake, form=form, sine_numbers=sine)
 
 
 @numba.njit(cache=True)
 def slow_rhs(a: NDArray, b: NDArray, linear: NDArray, lift: NDArray, gain: NDArray,
              stretch: NDArray, relative: NDArray, cubic_gain: NDArray, scalars: NDArray,
-             wake_index: NDArray, wake_value: NDArray, feedback: NDArray, da: NDArray,
-             db: NDArray) -> None:
+             wake_index: NDArray, wake_value: NDArray, feedback: NDArray, series: tuple,
+             series_scale: float, da: NDArray, db: NDArray) -> None:
     """``(A', B')`` of the slow flow into ``da``, ``db`` (complex, (K,)):
     ``A' = −ΛA − iLB + iΓN(A)``, ``B' = g(C_L0² B − T(B, B, B̄)) + iwB + Φ A``
     (:class:`SlowFlowModel`; ``scalars = (g, C_L0², w, λ/2)``, the wake tensor ``T`` as
-    the sparse entries of :meth:`SlowFlowModel.arrays`)."""
+    the sparse entries of :meth:`SlowFlowModel.arrays`, plus ``series_scale`` times the
+    cosine series of ``series`` on a sine basis)."""
     K = a.shape[0]
     sa = np.zeros(K, dtype=np.complex128)
     for i in range(K):
@@ -295,6 +317,14 @@ def slow_rhs(a: NDArray, b: NDArray, linear: NDArray, lift: NDArray, gain: NDArr
     for e in range(wake_value.shape[0]):
         i, j, k, m = wake_index[e, 0], wake_index[e, 1], wake_index[e, 2], wake_index[e, 3]
         sat[i] += wake_value[e] * b[j] * b[k] * np.conj(b[m])
+    if series[4][0] > 0:
+        u = b.reshape((K, 1))
+        v = np.conj(b).reshape((K, 1))
+        summed = np.empty((K, 1), dtype=np.complex128)
+        work = np.empty((series[4][0], 1), dtype=np.complex128)
+        series_contraction(u, 0, v, 0, summed, 0, 1, series, work, 1, K)
+        for i in range(K):
+            sat[i] += series_scale * summed[i, 0]
     for i in range(K):
         acc = g * (cl0_sq * b[i] - sat[i]) + 1j * phase * b[i]
         for k in range(K):

@@ -45,7 +45,7 @@ def _flow(z: NDArray, args: tuple, out: NDArray) -> None:
     da = np.empty(K, dtype=np.complex128)
     db = np.empty(K, dtype=np.complex128)
     slow_rhs(z[:K], z[K:], args[0], args[1], args[2], args[3], args[4], args[5], args[6],
-             args[7], args[8], args[9], da, db)
+             args[7], args[8], args[9], args[10], args[11], da, db)
     out[:K] = da
     out[K:] = db
 
