@@ -179,3 +179,17 @@ def test_bench_slowflow_reports_speed_and_accuracy() -> None:
     assert result["slow_flow_speedup"] > 10  # even on a loaded machine
     assert result["slow_flow_max_error"] < 1e-4
     assert result["frc_points"] >= 400 and result["frc_seconds"] < 5.0
+
+
+def test_python_dash_m_runs_the_command(tmp_path):
+    """``python -m vivgym`` is the ``vivgym`` command: the same JSON, and the same exit
+    status 2 with the parameter named for bad input."""
+    config = str(ROOT / "configs/lines/drake_300m.yaml")
+    ok = subprocess.run([sys.executable, "-m", "vivgym", "line", "lockin", config, "--wind", "3",
+                         "--json"], capture_output=True, text=True, cwd=tmp_path, check=False)
+    assert ok.returncode == 0, ok.stderr
+    out = json.loads(ok.stdout)
+    assert out["mode"] == 97 and abs(out["shedding_hz"] - 0.2 * 3.0 / 0.02814) < 1e-9
+    bad = subprocess.run([sys.executable, "-m", "vivgym", "line", "lockin", config, "--wind",
+                          "-3"], capture_output=True, text=True, cwd=tmp_path, check=False)
+    assert bad.returncode == 2 and "--wind" in bad.stderr

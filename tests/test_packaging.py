@@ -62,8 +62,9 @@ def test_physics_imports_nothing_above_it() -> None:
 
 
 def test_nothing_outside_the_cli_imports_from_it() -> None:
+    """Only the CLI and ``python -m vivgym`` (the command itself, as the console script)."""
     for name, path in _modules().items():
-        if not name.startswith("vivgym.cli"):
+        if not name.startswith("vivgym.cli") and name != "vivgym.__main__":
             cli = {m for m in _imports(path, name) if m.startswith("vivgym.cli")}
             assert not cli, f"{path.relative_to(ROOT)} imports {sorted(cli)}"
 
