@@ -193,3 +193,19 @@ def test_python_dash_m_runs_the_command(tmp_path):
     bad = subprocess.run([sys.executable, "-m", "vivgym", "line", "lockin", config, "--wind",
                           "-3"], capture_output=True, text=True, cwd=tmp_path, check=False)
     assert bad.returncode == 2 and "--wind" in bad.stderr
+
+
+def test_a_long_run_says_why_once(capsys):
+    """The notice of a long run comes once, after its delay, and not for a short one."""
+    import time
+
+    from vivgym.cli.notice import notice_if_slow
+
+    with notice_if_slow("vivgym x", after=0.05, enabled=True):
+        time.sleep(0.3)
+    err = capsys.readouterr().err
+    assert err.count("vivgym x: still running after 0.05 s") == 1 and "numba" in err
+    with notice_if_slow("vivgym x", after=0.5, enabled=True):
+        pass
+    time.sleep(0.6)
+    assert capsys.readouterr().err == ""

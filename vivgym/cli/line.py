@@ -76,10 +76,12 @@ def _ebm(args: argparse.Namespace) -> int:
 
 
 def _simulate(args: argparse.Namespace) -> int:
+    from vivgym.cli.notice import notice_if_slow
     from vivgym.lines.simulate import simulate_line
 
     line = _line(args)
-    result = simulate_line(line, modes=args.modes, backend=args.backend)
+    with notice_if_slow("vivgym line simulate"):
+        result = simulate_line(line, modes=args.modes, backend=args.backend)
     if args.json:
         print_json(result, indent=2)
         return 0
