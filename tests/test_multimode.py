@@ -31,6 +31,7 @@ from vivgym.physics.multimode.sine_wake import (
     sine_wake_tables,
 )
 from vivgym.physics.multimode.slowflow import slow_flow_model, slow_rhs
+from vivgym.physics.multimode.steady import _residual, _residual_jacobian
 from vivgym.resources import CONFIG_ROOT
 
 PAPER_SETS = ("fig2", "fig7", "fig8", "fig10", "fig14")
@@ -229,6 +230,47 @@ def test_sine_wake_series_is_the_quartic_tensor(numbers):
     assert np.array_equal(sine_mode_numbers(vector, K, lay), numbers)
     vector[lay["wake"]] *= 1.0 + 1e-9
     assert sine_mode_numbers(vector, K, lay) is None
+
+
+def _flows():
+    """Slow flows of every kind: the bare span's (sine basis, cosine series), the damped
+    span's (impedance form, dense tensor) and the paper's sets with cubic absorbers (modal
+    form)."""
+    out = []
+    for name in ("drake_300m", "drake_300m_damper"):
+        line = load_line(CONFIG_ROOT / "lines" / f"{name}.yaml")
+        out.append(line_slow_flow(line_model(line, 3.0, 7, damping_ratio=2.5e-4)))
+    for name in PAPER_SETS:
+        _, basis, _, params = _paper(name)
+        out.append(slow_flow_model(params, np.array([basis.omega])))
+    return out
+
+
+def test_newton_jacobian_is_the_residuals_derivative():
+    """The exact Jacobian Newton uses (stretching, cubic absorbers, the wake by its tensor
+    and by the series, the rotation and the pivot row) equals central differences of the
+    residual, to 1e-7 of its largest entry."""
+    rng = np.random.default_rng(11)
+    for flow in _flows():
+        d = 2 * flow.modes
+        args = flow.arrays()
+        assert flow.sine_numbers is not None or len(args[8]) > 0 or not flow.wake
+        u = np.concatenate([0.05 * rng.normal(size=2 * d), [0.01]])
+        pivot = 0
+        exact = np.empty((2 * d + 1, 2 * d + 1))
+        _residual_jacobian(u, args, pivot, exact)
+        numeric = np.empty_like(exact)
+        r1, r2 = np.empty(2 * d + 1), np.empty(2 * d + 1)
+        for j in range(2 * d + 1):
+            step = 1e-6
+            up, down = u.copy(), u.copy()
+            up[j] += step
+            down[j] -= step
+            _residual(up, args, pivot, r1)
+            _residual(down, args, pivot, r2)
+            numeric[:, j] = (r1 - r2) / (2 * step)
+        assert np.max(np.abs(exact - numeric)) <= 1e-7 * np.max(np.abs(numeric)), flow.form
+        assert np.max(np.abs(exact[:d, :d])) > 0.0
 
 
 def test_slow_flow_wake_series_is_the_tensor_sum():

@@ -46,7 +46,7 @@ from vivgym.physics.multimode.sine_wake import (
 )
 
 __all__ = ["SlowFlowModel", "absorber_dynamic_stiffness", "coupled_modes",
-           "free_wake_phase_rate", "slow_flow_model", "slow_rhs"]
+           "free_wake_phase_rate", "slow_flow_model", "slow_jacobian", "slow_rhs"]
 
 
 @dataclass(frozen=True)
@@ -330,3 +330,98 @@ def slow_rhs(a: NDArray, b: NDArray, linear: NDArray, lift: NDArray, gain: NDArr
         for k in range(K):
             acc += feedback[i, k] * a[k]
         db[i] = acc
+
+
+@numba.njit(cache=True)
+def slow_jacobian(a: NDArray, b: NDArray, linear: NDArray, lift: NDArray, gain: NDArray,
+                  stretch: NDArray, relative: NDArray, cubic_gain: NDArray, scalars: NDArray,
+                  wake_index: NDArray, wake_value: NDArray, feedback: NDArray, series: tuple,
+                  series_scale: float, p: NDArray, q: NDArray) -> None:
+    """The Wirtinger derivatives of :func:`slow_rhs` at ``z = (A, B)``: ``p = ∂f/∂z`` and
+    ``q = ∂f/∂z̄`` (complex, ``(2K, 2K)``; ``df = p dz + q dz̄``).
+
+    With ``sa = ŜA``, ``quad = AᵀŜA``, ``herm = A^HŜA`` (real), ``r_p = ρ_pᵀA``::
+
+        ∂N_j/∂A_k = (λ/2)(2 sa_k s̄a_j + 2 s̄a_k sa_j + 2 herm Ŝ_jk) + Σ_p 2·3γ_p |r_p|² ρ_pj ρ_pk
+        ∂N_j/∂Ā_k = (λ/2)(quad Ŝ_jk + 2 sa_j sa_k) + Σ_p 3γ_p r_p² ρ_pj ρ_pk
+
+    and ``∂T_i/∂B_l``, ``∂T_i/∂B̄_m`` of the saturation term by term (over the tensor's entries,
+    or over the cosine series of a sine basis).
+    """
+    K = a.shape[0]
+    for i in range(2 * K):
+        for j in range(2 * K):
+            p[i, j] = 0.0
+            q[i, j] = 0.0
+    half_lambda = scalars[3]
+    sa = np.zeros(K, dtype=np.complex128)
+    for i in range(K):
+        for j in range(K):
+            sa[i] += stretch[i, j] * a[j]
+    quad = 0j
+    herm = 0.0
+    for i in range(K):
+        quad += a[i] * sa[i]
+        herm += (np.conj(a[i]) * sa[i]).real
+    dn = np.empty((K, K), dtype=np.complex128)  # ∂N/∂A
+    dnc = np.empty((K, K), dtype=np.complex128)  # ∂N/∂Ā
+    for j in range(K):
+        for k in range(K):
+            dn[j, k] = half_lambda * (2.0 * sa[k] * np.conj(sa[j]) + 2.0 * np.conj(sa[k]) * sa[j]
+                                      + 2.0 * herm * stretch[j, k])
+            dnc[j, k] = half_lambda * (quad * stretch[j, k] + 2.0 * sa[j] * sa[k])
+    for m in range(relative.shape[0]):
+        r = 0j
+        for k in range(K):
+            r += relative[m, k] * a[k]
+        mod2 = r.real * r.real + r.imag * r.imag
+        for j in range(K):
+            for k in range(K):
+                rr = cubic_gain[m] * relative[m, j] * relative[m, k]
+                dn[j, k] += 2.0 * mod2 * rr
+                dnc[j, k] += r * r * rr
+    for j in range(K):
+        for k in range(K):
+            acc = -linear[j, k]
+            accc = 0j
+            for m in range(K):
+                acc += 1j * gain[j, m] * dn[m, k]
+                accc += 1j * gain[j, m] * dnc[m, k]
+            p[j, k] = acc
+            q[j, k] = accc
+            p[j, K + k] = -1j * lift[j, k]
+            p[K + j, k] = feedback[j, k]
+    g, cl0_sq, phase = scalars[0], scalars[1], scalars[2]
+    for i in range(K):
+        p[K + i, K + i] += g * cl0_sq + 1j * phase
+    for e in range(wake_value.shape[0]):  # −g ∂T/∂B, −g ∂T/∂B̄
+        i, j, k, m = wake_index[e, 0], wake_index[e, 1], wake_index[e, 2], wake_index[e, 3]
+        v = -g * wake_value[e]
+        p[K + i, K + j] += v * b[k] * np.conj(b[m])
+        p[K + i, K + k] += v * b[j] * np.conj(b[m])
+        q[K + i, K + m] += v * b[j] * b[k]
+    pair_slots, pair_weight, gather_slots, gather_weight, count = series
+    if count[0] > 0:
+        c = np.zeros(count[0], dtype=np.complex128)  # the series' coefficients c_f
+        dc = np.zeros((count[0], K), dtype=np.complex128)  # ∂c_f/∂B_n
+        pair = 0
+        for j in range(K):
+            for k in range(j, K):
+                s0, s1 = pair_slots[pair, 0], pair_slots[pair, 1]
+                w = pair_weight[pair]
+                c[s0] += w * b[j] * b[k]
+                c[s1] -= w * b[j] * b[k]
+                dc[s0, j] += w * b[k]
+                dc[s0, k] += w * b[j]
+                dc[s1, j] -= w * b[k]
+                dc[s1, k] -= w * b[j]
+                pair += 1
+        scale = -g * series_scale
+        for i in range(K):
+            for m in range(K):
+                s0, s1 = gather_slots[i, m, 0], gather_slots[i, m, 1]
+                w0, w1 = gather_weight[i, m, 0], gather_weight[i, m, 1]
+                q[K + i, K + m] += scale * (w0 * c[s0] + w1 * c[s1])
+                for n in range(K):
+                    p[K + i, K + n] += (scale * np.conj(b[m])
+                                        * (w0 * dc[s0, n] + w1 * dc[s1, n]))

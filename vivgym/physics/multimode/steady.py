@@ -2,7 +2,7 @@
 
 A relative equilibrium ``z(τ) = z₀ e^{iντ}`` (``z = (A, B)``) solves ``f(z₀) = iν z₀``; with
 the phase of its largest entry fixed it is a regular root of ``4K + 1`` real equations in
-``4K + 1`` unknowns (``z₀`` and ``ν``), found by Newton (compiled, finite-difference Jacobian).
+``4K + 1`` unknowns (``z₀`` and ``ν``), found by Newton (compiled, exact Jacobian).
 Its stability is that of the flow in the frame rotating with ``ν``: the eigenvalues of
 ``Df − iν``, the phase mode's zero removed.
 
@@ -23,7 +23,7 @@ import numba
 import numpy as np
 from numpy.typing import NDArray
 
-from vivgym.physics.multimode.slowflow import SlowFlowModel, slow_rhs
+from vivgym.physics.multimode.slowflow import SlowFlowModel, slow_jacobian, slow_rhs
 
 __all__ = ["SteadyState", "relative_equilibrium", "settle", "single_mode_states",
            "steady_state"]
@@ -103,27 +103,52 @@ def _residual(u: NDArray, args: tuple, pivot: int, out: NDArray) -> None:
 
 
 @numba.njit(cache=True)
+def _residual_jacobian(u: NDArray, args: tuple, pivot: int, jac: NDArray) -> None:
+    """The Jacobian of :func:`_residual` at ``u``, from the Wirtinger derivatives ``P``,
+    ``Q`` of :func:`slow_jacobian` (``∂Re f/∂x = Re(P + Q)``, ``∂Re f/∂y = −Im(P − Q)``,
+    ``∂Im f/∂x = Im(P + Q)``, ``∂Im f/∂y = Re(P − Q)``), the ``−iνz`` term and the pivot
+    row."""
+    n = u.shape[0]
+    d = (n - 1) // 2
+    K = d // 2
+    z = u[:d] + 1j * u[d:2 * d]
+    p = np.empty((d, d), dtype=np.complex128)
+    q = np.empty((d, d), dtype=np.complex128)
+    slow_jacobian(z[:K], z[K:], args[0], args[1], args[2], args[3], args[4], args[5], args[6],
+                  args[7], args[8], args[9], args[10], args[11], p, q)
+    nu = u[2 * d]
+    for i in range(d):
+        p[i, i] -= 1j * nu
+    for i in range(d):
+        for k in range(d):
+            total = p[i, k] + q[i, k]
+            difference = p[i, k] - q[i, k]
+            jac[i, k] = total.real
+            jac[i, d + k] = -difference.imag
+            jac[d + i, k] = total.imag
+            jac[d + i, d + k] = difference.real
+        jac[i, 2 * d] = z[i].imag  # ∂(−iνz)/∂ν = −iz
+        jac[d + i, 2 * d] = -z[i].real
+    for k in range(n):
+        jac[2 * d, k] = 0.0
+    jac[2 * d, d + pivot] = 1.0
+
+
+@numba.njit(cache=True)
 def _newton(u: NDArray, args: tuple, pivot: int, iterations: int, tol: float
             ) -> tuple[NDArray, bool, NDArray]:
-    """Newton on :func:`_residual`; returns the root, convergence and the last Jacobian."""
+    """Newton on :func:`_residual` with the exact Jacobian (:func:`_residual_jacobian`);
+    returns the root, convergence and the last Jacobian."""
     n = u.shape[0]
     d = (n - 1) // 2
     r = np.empty(n)
-    r1 = np.empty(n)
     jac = np.empty((n, n))
     scale = 0.0
     for i in range(d):
         scale = max(scale, abs(u[i] + 1j * u[d + i]))
     for _ in range(iterations):
         _residual(u, args, pivot, r)
-        for j in range(n):
-            step = 1e-7 * scale if j < 2 * d else 1e-7 * max(abs(u[j]), 1e-3)
-            saved = u[j]
-            u[j] = saved + step
-            _residual(u, args, pivot, r1)
-            u[j] = saved
-            for i in range(n):
-                jac[i, j] = (r1[i] - r[i]) / step
+        _residual_jacobian(u, args, pivot, jac)
         delta = np.linalg.solve(jac, -r)
         big = 0.0
         for i in range(2 * d):
@@ -133,6 +158,7 @@ def _newton(u: NDArray, args: tuple, pivot: int, iterations: int, tol: float
             u[i] += damp * delta[i]
         big *= damp
         if big <= tol * scale:
+            _residual_jacobian(u, args, pivot, jac)  # at the root: its stability
             return u, True, jac
     return u, False, jac
 
@@ -183,16 +209,21 @@ def _rate(z: NDArray, args: tuple) -> float:
 
 
 def relative_equilibrium(model: SlowFlowModel, z: NDArray, nu: float | None = None,
-                         *, iterations: int = 30) -> tuple[NDArray, float, bool, bool]:
+                         *, iterations: int = 30, within: float | None = None
+                         ) -> tuple[NDArray, float, bool, bool]:
     """Newton from ``z = (A, B)`` (complex, ``2K``) to a relative equilibrium.
 
     Returns the root, its ``ν``, whether Newton converged, and whether the root is stable.
+    With ``within``, a root whose moduli differ from ``z``'s by ``within`` or more (relative,
+    in the Euclidean norm) counts as not stable without its eigenvalues being computed: for
+    callers that want only a stable root near ``z``.
     """
-    root, nu, ok, stable, _ = _equilibrium(model, z, nu, iterations)
+    root, nu, ok, stable, _ = _equilibrium(model, z, nu, iterations, within)
     return root, nu, ok, stable
 
 
-def _equilibrium(model: SlowFlowModel, z: NDArray, nu: float | None, iterations: int
+def _equilibrium(model: SlowFlowModel, z: NDArray, nu: float | None, iterations: int,
+                 within: float | None = None
                  ) -> tuple[NDArray, float, bool, bool, NDArray | None]:
     """:func:`relative_equilibrium`, and the most unstable direction (complex ``2K``) of an
     unstable root."""
@@ -210,6 +241,9 @@ def _equilibrium(model: SlowFlowModel, z: NDArray, nu: float | None, iterations:
     root = u[:d] + 1j * u[d:2 * d]
     if not ok or not np.all(np.isfinite(u)):
         return root, float(u[-1]), False, False, None
+    if within is not None and not (np.linalg.norm(np.abs(root) - np.abs(z))
+                                   < within * np.linalg.norm(z)):
+        return root, float(u[-1]), True, False, None
     ev, vectors = np.linalg.eig(jac[:2 * d, :2 * d])
     keep = np.ones(len(ev), dtype=bool)
     keep[int(np.argmin(np.abs(ev)))] = False  # the phase mode
@@ -286,9 +320,8 @@ def steady_state(model: SlowFlowModel, z0: NDArray, *, follow: bool = False,
         for _ in range(_NEWTON_TRIES):  # Newton a few times a window: a transient that
             z, h = settle(model, z, window / _NEWTON_TRIES, h, peak)  # nears a stable root
             t += window / _NEWTON_TRIES  # ends there
-            root, nu, ok, stable = relative_equilibrium(model, z)
-            if ok and stable and (np.linalg.norm(np.abs(root) - np.abs(z))
-                                  < 0.1 * np.linalg.norm(z)):
+            root, nu, ok, stable = relative_equilibrium(model, z, within=0.1)
+            if ok and stable:
                 return SteadyState(root[:K], root[K:], nu, True, True, t)
         change = np.linalg.norm(peak - previous) / max(np.linalg.norm(peak), 1e-300)
         # retuned once the transient is over (within 10 % of the last window)
