@@ -116,9 +116,13 @@ def _run_multimode(args: argparse.Namespace) -> int:
           f"(target >= {r['target_ratio']:.3f})")
     print(f"  {r['modes']}-mode ROM (same line, with damper)   "
           f"{r['multimode_damper_periods_per_s']:>14,.0f}   ratio {r['ratio_damper']:.3f}")
-    print(f"  {r['modes']}-mode slow flow, steady state at 5 m/s from rest: "
-          f"{1e3 * r['slowflow_steady_s']:.1f} ms, from 5 m/s at 5.05 m/s (a sweep's step): "
-          f"{1e3 * r['slowflow_follow_s']:.1f} ms (target <= 10 ms)")
+    print(f"  {r['modes']}-mode slow flow at 5 m/s (target: a steady state in <= 10 ms):")
+    print(f"    every single-frequency steady state by Newton "
+          f"({r['slowflow_stable_states']} stable)   {1e3 * r['slowflow_states_s']:8.1f} ms")
+    print(f"    from 5 m/s at 5.05 m/s (a sweep's step)          "
+          f"{1e3 * r['slowflow_follow_s']:8.1f} ms")
+    print(f"    from rest (the stable states compete)            "
+          f"{1e3 * r['slowflow_steady_s']:8.1f} ms")
     return 0
 
 

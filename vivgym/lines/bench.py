@@ -20,16 +20,19 @@ def bench_multimode(*, batch_size: int = 256, periods: float = 200.0, modes: int
     """Shedding periods per second of (a) today's single-mode Lawson ROM (paper Fig. 8, one
     absorber pair, batch float64) and (b) the ``modes``-mode ROM of Drake at 300 m and 3 m/s
     without damper (exact zeros skipped) and with its Stockbridge damper (dense), batch
-    float64, and (c) the wall time of one steady state of the ``modes``-mode slow flow at
-    5 m/s (a single-frequency state; power-law damping ratio fixed at its converged value),
-    from the seed of :mod:`vivgym.lines.simulate` and from the state at 5 m/s for 5.05 m/s (a
-    sweep's step: Newton)."""
+    float64, and (c) wall times of the ``modes``-mode slow flow's steady states at 5 m/s
+    (power-law damping ratio fixed at its converged value): every stable single-frequency
+    state by Newton from each mode's free wake
+    (:func:`~vivgym.physics.multimode.steady.single_mode_states`), the state at 5.05 m/s by
+    Newton from the one at 5 m/s (a sweep's step), and the state reached from the seed of
+    :mod:`vivgym.lines.simulate` (the stable states compete: integrated)."""
     from vivgym.bench import BENCH_CONFIG
     from vivgym.config import load_parameter_set
     from vivgym.lines.config import load_line
     from vivgym.lines.model import line_model
-    from vivgym.lines.simulate import slowflow_response
+    from vivgym.lines.simulate import line_slow_flow, slowflow_response
     from vivgym.physics.basis import modal_basis
+    from vivgym.physics.multimode.steady import single_mode_states
     from vivgym.physics.rom import rom_parameters
     from vivgym.simulation import initial_state
 
@@ -48,6 +51,9 @@ def bench_multimode(*, batch_size: int = 256, periods: float = 200.0, modes: int
     steady_model = line_model(line, 5.0, modes, damping_ratio=6.7e-4)
     _, state = slowflow_response(steady_model)
     t_steady = _best(lambda: slowflow_response(steady_model), repeats)
+    flow = line_slow_flow(steady_model)
+    stable = len(single_mode_states(flow))
+    t_states = _best(lambda: single_mode_states(flow), repeats)
     # along a sweep: the next wind's state by Newton from this one
     next_model = line_model(line, 5.05, modes, damping_ratio=6.7e-4,
                             numbers=steady_model.basis.modes)
@@ -61,7 +67,8 @@ def bench_multimode(*, batch_size: int = 256, periods: float = 200.0, modes: int
             "ratio": rate_many / rate_one, "target_ratio": 1.0 / modes,
             "multimode_damper_periods_per_s": rate_damper,
             "ratio_damper": rate_damper / rate_one,
-            "slowflow_steady_s": t_steady, "slowflow_follow_s": t_follow}
+            "slowflow_steady_s": t_steady, "slowflow_follow_s": t_follow,
+            "slowflow_states_s": t_states, "slowflow_stable_states": stable}
 
 
 def _time_multimode(name: str, modes: int, batch_size: int, steps: int, repeats: int
