@@ -277,6 +277,22 @@ def slow_flow_model(params: MultiModeParameters, near: NDArray[np.float64],
         feedback=feedback, wake=params.wake, form=form, sine_numbers=sine)
 
 
+@numba.njit(cache=True, inline="always")
+def _stretching(a: NDArray, stretch: NDArray) -> tuple[NDArray, complex, float]:
+    """``sa = ŜA``, ``quad = AᵀŜA`` and ``herm = A^HŜA`` (real: ``Ŝ`` is symmetric)."""
+    K = a.shape[0]
+    sa = np.zeros(K, dtype=np.complex128)
+    for i in range(K):
+        for j in range(K):
+            sa[i] += stretch[i, j] * a[j]
+    quad = 0j
+    herm = 0.0
+    for i in range(K):
+        quad += a[i] * sa[i]
+        herm += (np.conj(a[i]) * sa[i]).real
+    return sa, quad, herm
+
+
 @numba.njit(cache=True)
 def slow_rhs(a: NDArray, b: NDArray, linear: NDArray, lift: NDArray, gain: NDArray,
              stretch: NDArray, relative: NDArray, cubic_gain: NDArray, scalars: NDArray,
@@ -288,15 +304,7 @@ def slow_rhs(a: NDArray, b: NDArray, linear: NDArray, lift: NDArray, gain: NDArr
     the sparse entries of :meth:`SlowFlowModel.arrays`, plus ``series_scale`` times the
     cosine series of ``series`` on a sine basis)."""
     K = a.shape[0]
-    sa = np.zeros(K, dtype=np.complex128)
-    for i in range(K):
-        for j in range(K):
-            sa[i] += stretch[i, j] * a[j]
-    quad = 0j
-    herm = 0.0
-    for i in range(K):
-        quad += a[i] * sa[i]
-        herm += (np.conj(a[i]) * sa[i]).real
+    sa, quad, herm = _stretching(a, stretch)
     force = np.empty(K, dtype=np.complex128)
     for j in range(K):
         force[j] = scalars[3] * (quad * np.conj(sa[j]) + 2.0 * herm * sa[j])
@@ -354,15 +362,7 @@ def slow_jacobian(a: NDArray, b: NDArray, linear: NDArray, lift: NDArray, gain: 
             p[i, j] = 0.0
             q[i, j] = 0.0
     half_lambda = scalars[3]
-    sa = np.zeros(K, dtype=np.complex128)
-    for i in range(K):
-        for j in range(K):
-            sa[i] += stretch[i, j] * a[j]
-    quad = 0j
-    herm = 0.0
-    for i in range(K):
-        quad += a[i] * sa[i]
-        herm += (np.conj(a[i]) * sa[i]).real
+    sa, quad, herm = _stretching(a, stretch)
     dn = np.empty((K, K), dtype=np.complex128)  # ∂N/∂A
     dnc = np.empty((K, K), dtype=np.complex128)  # ∂N/∂Ā
     for j in range(K):
