@@ -117,12 +117,11 @@ def _run_multimode(args: argparse.Namespace) -> int:
     print(f"  {r['modes']}-mode ROM (same line, with damper)   "
           f"{r['multimode_damper_periods_per_s']:>14,.0f}   ratio {r['ratio_damper']:.3f}")
     print(f"  {r['modes']}-mode slow flow at 5 m/s (target: a steady state in <= 10 ms):")
-    print(f"    every single-frequency steady state by Newton "
-          f"({r['slowflow_stable_states']} stable)   {1e3 * r['slowflow_states_s']:8.1f} ms")
-    print(f"    from 5 m/s at 5.05 m/s (a sweep's step)          "
-          f"{1e3 * r['slowflow_follow_s']:8.1f} ms")
-    print(f"    from rest (the stable states compete)            "
-          f"{1e3 * r['slowflow_steady_s']:8.1f} ms")
+    for label, key in ((f"every single-frequency state by Newton ({r['slowflow_stable_states']} "
+                        "stable)", "slowflow_states_s"),
+                       ("from 5 m/s at 5.05 m/s (a sweep's step)", "slowflow_follow_s"),
+                       ("from rest (the stable states compete)", "slowflow_steady_s")):
+        print(f"    {label:<50} {1e3 * r[key]:8.1f} ms")
     return 0
 
 
