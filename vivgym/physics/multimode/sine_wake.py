@@ -44,9 +44,9 @@ def sine_wake_tables(numbers: NDArray[np.int64]) -> tuple[NDArray, ...]:
         the slots of ``|n_j − n_k|`` and ``n_j + n_k`` (shape ``(K(K+1)/2, 2)``) and its
         multiplicity (1 on the diagonal, else 2); for each ``(i, m)`` the slots of
         ``|n_i − n_m|`` and ``n_i + n_m`` (shape ``(K, K, 2)``) and their weights
-        ``(1 or ½, −½)`` (shape ``(K, K, 2)``); ``count = [number of slots]``. A slot is one
-        frequency; the pairs' frequencies and the ``(i, m)``'s are the same set, at most
-        ``K² + 1`` of them.
+        ``(1 or ½, −½)``, 1 where ``n_i = n_m`` (shape ``(K, K, 2)``);
+        ``count = [number of slots]``. A slot is one frequency; the pairs' frequencies and
+        the ``(i, m)``'s are the same set, at most ``K² + 1`` of them.
     """
     n = np.asarray(numbers, dtype=np.int64)
     K = len(n)
@@ -58,8 +58,8 @@ def sine_wake_tables(numbers: NDArray[np.int64]) -> tuple[NDArray, ...]:
     j, k = np.triu_indices(K)
     pair_slots = np.ascontiguousarray(gather_slots[j, k])
     pair_weight = np.where(j == k, 1.0, 2.0)
-    i, m = np.indices((K, K))
-    gather_weight = np.stack([np.where(i == m, 1.0, 0.5), np.full((K, K), -0.5)], axis=-1)
+    gather_weight = np.stack([np.where(difference == 0, 1.0, 0.5), np.full((K, K), -0.5)],
+                             axis=-1)  # ∫ cos 0 = 1, ∫ cos² fπξ = ½
     return (pair_slots, pair_weight, gather_slots, gather_weight,
             np.array([len(frequencies)], dtype=np.int64))
 
