@@ -210,8 +210,8 @@ def test_sine_wake_series_is_the_quartic_tensor(numbers):
     """The cosine series of ``Q²`` gives ``Σ_mjk W_imjk q_j q_k q̇_m`` of the closed-form
     tensor (the δ formula of :func:`sine_integrals`, itself checked against quadrature) to
     round-off, for consecutive high modes, for low ones where ``n_i = n_j + n_k + n_l``
-    terms appear and for a repeated shape; and the check that a parameter vector is on this basis accepts the sine
-    basis and rejects a changed tensor."""
+    terms appear and for a repeated shape; and the check that a parameter vector is on this
+    basis accepts the sine basis and rejects a changed tensor."""
     K = len(numbers)
     W = sine_integrals(numbers)["quartic"]
     rng = np.random.default_rng(K)
