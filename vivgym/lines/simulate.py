@@ -26,7 +26,7 @@ from vivgym.lines.model import LineModel, equivalent_damping_ratio, line_model
 from vivgym.lines.stress import bending_amplitude, poffenberger_swart
 from vivgym.physics.multimode.lawson import MultiModeLawson
 from vivgym.physics.multimode.slowflow import SlowFlowModel, slow_flow_model
-from vivgym.physics.multimode.steady import SteadyState, steady_state
+from vivgym.physics.multimode.steady import SteadyState, envelope, steady_state
 
 __all__ = ["BACKENDS", "LineResponse", "first_damping_ratio", "rom_response", "rom_state",
            "settled_response", "simulate_line", "slowflow_response"]
@@ -96,12 +96,6 @@ class LineResponse:
 def _grid(model: LineModel) -> NDArray[np.float64]:
     """The basis shapes on a grid of the span (:attr:`MultiModeBasis.sampled`)."""
     return model.basis.sampled
-
-
-def _antinode(model: LineModel, amplitudes: NDArray[np.complex128]) -> float:
-    """``max_ξ 2|Σ_j Y_j(ξ) A_j|`` times ``D`` [m]: the largest amplitude of the vibration with
-    complex cable amplitudes ``A_j`` (basis coordinates)."""
-    return float(2.0 * np.max(np.abs(_grid(model) @ amplitudes)) * model.line.diameter)
 
 
 def _seed(model: LineModel) -> tuple[NDArray, NDArray]:
@@ -200,14 +194,10 @@ def rom_response(model: LineModel, start: NDArray | None = None, *, decays: floa
     main = int(np.argmax(late))
     strong = late >= 0.1 * late[main]
     coherent = bool(np.all(np.abs(omegas[strong] - omegas[main]) <= 1e-4 * omegas[main]))
-    grid = _grid(model)
     times = h * np.arange(per_window + 1, 2 * per_window + 1)
-    if coherent:
-        amplitudes = _complex_amplitudes(y[per_window:], times, omegas[main])
-        y_max = 2.0 * float(np.max(np.abs(grid @ amplitudes)))
-    else:
-        amplitudes = 0.5 * late.astype(complex)
-        y_max = float(np.max(np.abs(grid) @ late))
+    amplitudes = (_complex_amplitudes(y[per_window:], times, omegas[main]) if coherent
+                  else 0.5 * late.astype(complex))
+    y_max = 2.0 * envelope(_grid(model), amplitudes, coherent)
     wake = _complex_amplitudes(records[0][per_window:, 2 * K:4 * K:2], times, omegas[main])
     return LineResponse(model=model, y=amplitudes, b=wake,
                         frequency_hz=model.to_hz(omegas[main]), steady=steady,
@@ -294,7 +284,8 @@ def settled_response(line: Line, wind_speed: float | None = None, modes: int = 7
     history: list[tuple[float, float]] = []  # (log ζ, log ζ_P(y(ζ)) − log ζ)
     for count in range(iterations):
         here = math.log(model.damping_ratio)
-        history.append((here, math.log(_power_law_ratio(response)) - here))
+        zeta_p = _power_law_ratio(model.line, response.y_max_m, response.frequency_hz)
+        history.append((here, math.log(zeta_p) - here))
         if abs(history[-1][1]) <= _RATIO_TOL or (state.steady and not state.coherent):
             break  # a steady multi-frequency state was retuned while it settled
         if not state.steady and count >= 2:
@@ -323,20 +314,17 @@ _RETUNE_TOL = 5e-3
 tolerance (0.5 %), and ``ζ_P ∝ y^0.44`` (``l − 2`` of the power law) follows them."""
 
 
-def _power_law_ratio(response: LineResponse) -> float:
-    """:func:`~vivgym.lines.model.equivalent_damping_ratio` at a response's amplitude."""
-    line = response.model.line
-    return equivalent_damping_ratio(line, max(response.y_max_m, 1e-6 * line.diameter),
-                                    response.frequency_hz)
+def _power_law_ratio(line: Line, y_max: float, frequency: float) -> float:
+    """:func:`~vivgym.lines.model.equivalent_damping_ratio` at antinode amplitude ``y_max``
+    [m] (at least ``1e-6 D``) and ``frequency`` [Hz]."""
+    return equivalent_damping_ratio(line, max(y_max, 1e-6 * line.diameter), frequency)
 
 
 def _power_law(model: LineModel, flow: SlowFlowModel, window: SteadyState) -> LineModel:
     """:data:`Retune` to the power law's ratio at a window's peak amplitudes (their envelope
     over the span) and the cable's rotation frequency."""
-    line = model.line
-    y = _span_amplitude(model, flow, window)
-    f = model.to_hz(model.params.omega_s + window.nu)
-    zeta = equivalent_damping_ratio(line, max(y, 1e-6 * line.diameter), f)
+    zeta = _power_law_ratio(model.line, _span_amplitude(model, flow, window),
+                            model.to_hz(model.params.omega_s + window.nu))
     if abs(math.log(zeta / model.damping_ratio)) <= _RETUNE_TOL:
         return model
     return model.with_damping_ratio(zeta)

@@ -25,7 +25,7 @@ from numpy.typing import NDArray
 
 from vivgym.physics.multimode.slowflow import SlowFlowModel, slow_jacobian, slow_rhs
 
-__all__ = ["SteadyState", "relative_equilibrium", "settle", "single_mode_states",
+__all__ = ["SteadyState", "envelope", "relative_equilibrium", "settle", "single_mode_states",
            "steady_state"]
 
 _A = np.array([[0, 0, 0, 0, 0, 0],
@@ -192,12 +192,18 @@ class SteadyState:
     time: float
 
     def envelope(self, shape: NDArray) -> float:
-        """``max_x |Σ_j Y_j(x) A_j|`` for a relative equilibrium; ``max_x Σ_j |Y_j(x)||A_j|``
-        otherwise (modes at different frequencies pass through every relative phase).
-        ``shape``: the modes on a grid of the span, ``(N, K)``."""
-        if self.coherent:  # real and imaginary parts apart: no complex copy of ``shape``
-            return float(np.max(np.hypot(shape @ self.a.real, shape @ self.a.imag)))
-        return float(np.max(np.abs(shape) @ np.abs(self.a)))
+        """:func:`envelope` of the cable amplitudes ``A``."""
+        return envelope(shape, self.a, self.coherent)
+
+
+def envelope(shape: NDArray, a: NDArray, coherent: bool) -> float:
+    """The largest amplitude over the span of modes vibrating with complex amplitudes ``a``:
+    ``max_x |Σ_j Y_j(x) a_j|`` when they share one frequency (``coherent``), else
+    ``max_x Σ_j |Y_j(x)||a_j|`` (modes at different frequencies pass through every relative
+    phase). ``shape``: the modes on a grid of the span, ``(N, K)``."""
+    if coherent:  # real and imaginary parts apart: no complex copy of ``shape``
+        return float(np.max(np.hypot(shape @ a.real, shape @ a.imag)))
+    return float(np.max(np.abs(shape) @ np.abs(a)))
 
 
 def _rate(z: NDArray, args: tuple) -> float:
