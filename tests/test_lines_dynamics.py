@@ -221,15 +221,15 @@ def test_model_absorbers_have_the_dampers_dynamic_stiffness(frequency: float) ->
 
 def test_a_resonating_damper_pins_the_conductor() -> None:
     """At 4 m/s the damper's 28 Hz branch resonates with the shedding: its dynamic stiffness
-    exceeds the conductor's wave impedance ω sqrt(Hm), and the clamp moves far less than the
-    undisturbed standing wave y |sin k x_d| the energy balance assumes (on 3 modes, far
-    narrower than the branch's half-power width, as little as in the undamped modes:
-    docs/lines.md §10)."""
+    exceeds the conductor's wave impedance ω sqrt(Hm), and on the undamped coupled modes (the
+    ROM's basis; 3 modes, far narrower than the branch's half-power width) the clamp moves
+    far less than the undisturbed standing wave y |sin k x_d| the energy balance assumes
+    (docs/lines.md §10)."""
     from vivgym.lines.dampers import dynamic_stiffness
-    from vivgym.lines.simulate import settled_response
+    from vivgym.lines.simulate import slowflow_response
 
     line = load_line("drake_300m_damper")
-    response, _ = settled_response(line, 4.0, 3)
+    response, _ = slowflow_response(line_model(line, 4.0, 3, damping_ratio=3e-4))
     damper = line.dampers[0]
     f = response.frequency_hz
     omega = 2 * np.pi * f
@@ -253,18 +253,19 @@ def test_with_damping_ratio_is_the_model_built_with_it(drake) -> None:
 @pytest.mark.slow
 def test_a_band_over_the_branch_width_moves_the_clamp_as_the_reflected_wave() -> None:
     """At 1.25 m/s the 9 Hz branch resonates (half-power width ±0.9 Hz, ±4 modes). On 7
-    modes the slow flow's clamp barely moves (the undamped modes' near-node); on 11, which
-    span the width, it moves as the wave the damped damper reflects (energy balance's
-    ``wave_impedance`` clamp), and the amplitude falls by two orders."""
+    undamped coupled modes (the ROM's basis) the slow flow's clamp barely moves (their
+    near-node); on 11, which span the width, it moves as the wave the damped damper
+    reflects (energy balance's ``wave_impedance`` clamp), and the amplitude falls by two
+    orders. (The condensed band needs no such width: ``tests/test_condensation.py``.)"""
     from vivgym.lines.energy_balance import clamp_motion
-    from vivgym.lines.simulate import settled_response
+    from vivgym.lines.simulate import slowflow_response
 
     line = load_line("drake_300m_damper")
     damper = line.dampers[0]
     xi = np.array([damper.position / line.span])
     out = {}
     for K in (7, 11):
-        response, state = settled_response(line, 1.25, K)
+        response, state = slowflow_response(line_model(line, 1.25, K, damping_ratio=1e-4))
         assert state.steady and state.coherent
         clamp = 2 * abs(sum(shape(xi)[0] * a for shape, a in
                             zip(response.model.basis.shapes, response.y, strict=True)))

@@ -20,7 +20,10 @@ cycle, ``1 − ε²/16`` slower, sheds at the Strouhal frequency
     s = L sqrt(H/(2EI)),   λ = EA D²/EI,   f_L = ρU²L⁴/(2EI),   ᾱ = π St C_D/(1 − ε²/16),
     μ̄ = ζ ω̄_n,   G = ε/C_L0²,   A_c = C_L0 A/2,   ω̄_s = Ω_s T₀,
 
-and the dampers' branches as its absorbers (:func:`vivgym.lines.dampers.model_absorbers`).
+and the dampers' branches as its absorbers (:func:`vivgym.lines.dampers.model_absorbers`):
+in the basis of exact coupled modes (the ROM), or (``condensed``, the slow flow of a line
+with dampers) as point impedances on the bare cable's sine band with the modes outside it
+eliminated at the shedding frequency (:mod:`vivgym.physics.multimode.condensation`).
 ``λ = EA D²/EI`` replaces the paper's ``λ = 1 − 2s²r²/L²`` (which assumes a homogeneous
 rod, ``EA r² = EI``). Time is then rescaled to the lock-in mode, ``τ' = ω̄_n τ``, so that every
 frequency of the band is near 1 (:meth:`MultiModeParameters.in_time_unit`).
@@ -47,13 +50,19 @@ from __future__ import annotations
 import dataclasses
 import math
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 from numpy.typing import NDArray
 
 from vivgym.lines.config import Line
 from vivgym.lines.dampers import model_absorbers
-from vivgym.lines.modes import shedding_frequency, tension_parameter, time_scale
+from vivgym.lines.modes import (
+    line_frequencies,
+    shedding_frequency,
+    tension_parameter,
+    time_scale,
+)
 from vivgym.params import Absorber
 from vivgym.physics.modes import natural_frequencies
 from vivgym.physics.multimode.basis import MultiModeBasis, multimode_basis
@@ -83,7 +92,13 @@ class LineModel:
     damping_ratio : float
         Modal self-damping ratio ``ζ`` used.
     absorbers : tuple of Absorber
-        The dampers' branches in model form.
+        The dampers' branches in model form (time unit ``T₀``).
+
+    A model is *condensed* when its basis is the bare cable's sine band and its absorbers
+    are left out of ``params``: its slow flow takes them as point impedances, the modes
+    outside the band eliminated at the shedding frequency
+    (:mod:`vivgym.physics.multimode.condensation`); the ROM needs them in the basis
+    (:func:`line_model` with ``condensed=False``).
     """
 
     line: Line
@@ -93,6 +108,28 @@ class LineModel:
     time_unit: float
     damping_ratio: float
     absorbers: tuple[Absorber, ...]
+
+    @property
+    def condensed(self) -> bool:
+        """The dampers are point impedances on a sine band, not in the basis."""
+        return bool(self.absorbers) and self.params.n_absorbers == 0
+
+    @property
+    def unit(self) -> float:
+        """``ω̄_ref``: the model's time unit is ``T₀/ω̄_ref``."""
+        return time_scale(self.line) / self.time_unit
+
+    @cached_property
+    def line_modes(self) -> NDArray[np.int64]:
+        """The basis modes' numbers among the line's own modes, dampers included (those of
+        ``vivgym line modes`` and ``line lockin``): the basis numbers, or for a condensed
+        model the line's modes nearest each sine mode's frequency."""
+        if not self.condensed:
+            return self.basis.modes
+        line_hz = line_frequencies(self.line, int(self.basis.modes[-1])
+                                   + 2 * len(self.absorbers) + 2)
+        nearest = np.abs(line_hz[None, :] - self.frequencies_hz[:, None]).argmin(axis=1)
+        return (nearest + 1).astype(np.int64)
 
     @property
     def frequencies_hz(self) -> NDArray[np.float64]:
@@ -122,13 +159,16 @@ def free_wake_frequency_ratio(epsilon: float) -> float:
     return 1.0 + free_wake_phase_rate(1.0, epsilon)
 
 
-def band_modes(line: Line, wind_speed: float, count: int) -> NDArray[np.int64]:
-    """The ``count`` coupled modes whose frequencies lie nearest ``St U/D``, ascending."""
+def band_modes(line: Line, wind_speed: float, count: int, *, dampers: bool = True
+               ) -> NDArray[np.int64]:
+    """The ``count`` coupled modes whose frequencies lie nearest ``St U/D``, ascending (of
+    the bare cable without ``dampers``)."""
     if not 1 <= count <= 15:
         raise ValueError(f"modes: must be in [1, 15], got {count}")
     f_s = shedding_frequency(line, wind_speed)
     c = math.sqrt(line.tension / line.mass)
-    absorbers = model_absorbers(line.dampers, line.span, line.mass, line.ei)
+    absorbers = (model_absorbers(line.dampers, line.span, line.mass, line.ei) if dampers
+                 else ())
     top = math.ceil(2.0 * line.span * f_s / c) + count + 2 + 2 * len(absorbers)
     f = natural_frequencies(tension_parameter(line), absorbers, top) / (
         2.0 * math.pi * time_scale(line))
@@ -147,18 +187,22 @@ def equivalent_damping_ratio(line: Line, amplitude: float, frequency: float) -> 
 
 
 def line_model(line: Line, wind_speed: float | None = None, modes: int = 7,
-               damping_ratio: float | None = None, numbers: NDArray | None = None
-               ) -> LineModel:
+               damping_ratio: float | None = None, numbers: NDArray | None = None, *,
+               condensed: bool = False) -> LineModel:
     """The multi-mode model of ``line`` at ``wind_speed`` on the ``modes`` coupled modes
     nearest the shedding frequency (module docstring), or on the mode ``numbers`` given.
 
     ``damping_ratio`` overrides the line's (``None``: the line's ``self_damping.ratio``, else
-    ``1e-3``, a starting value for the power-law fixed point).
+    ``1e-3``, a starting value for the power-law fixed point). ``condensed``: the bare
+    cable's sine modes instead, the dampers kept as point impedances for the slow flow
+    (:attr:`LineModel.condensed`; ``numbers`` are then sine mode numbers).
     """
     u = line.wind_speed if wind_speed is None else float(wind_speed)
     absorbers = model_absorbers(line.dampers, line.span, line.mass, line.ei)
-    numbers = band_modes(line, u, modes) if numbers is None else np.asarray(numbers)
-    basis = multimode_basis(tension_parameter(line), absorbers, numbers)
+    in_basis = () if condensed else absorbers
+    numbers = (band_modes(line, u, modes, dampers=not condensed) if numbers is None
+               else np.asarray(numbers))
+    basis = multimode_basis(tension_parameter(line), in_basis, numbers)
     t0 = time_scale(line)
     f_s = shedding_frequency(line, u)
     ratio = free_wake_frequency_ratio(line.van_der_pol)
@@ -176,9 +220,9 @@ def line_model(line: Line, wind_speed: float | None = None, modes: int = 7,
         G=line.van_der_pol / C_L0**2, C_L0=C_L0,
         F=0.0 if acceleration else line.velocity_coupling,
         A=0.5 * C_L0 * line.acceleration_coupling if acceleration else 0.0,
-        alpha1=[a.alpha1 for a in absorbers], alpha2=[a.alpha2 for a in absorbers],
-        k=[a.k for a in absorbers], gamma=[a.gamma for a in absorbers],
-        c=[a.c for a in absorbers])
+        alpha1=[a.alpha1 for a in in_basis], alpha2=[a.alpha2 for a in in_basis],
+        k=[a.k for a in in_basis], gamma=[a.gamma for a in in_basis],
+        c=[a.c for a in in_basis])
     return LineModel(line=line, wind_speed=u, basis=basis,
                      params=params.in_time_unit(1.0 / reference), time_unit=t0 / reference,
                      damping_ratio=float(zeta), absorbers=absorbers)

@@ -13,6 +13,7 @@ modal amplitude), and the bending amplitude and stress at the clamp of
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -23,12 +24,15 @@ from numpy.typing import NDArray
 
 from vivgym.lines.config import Line
 from vivgym.lines.model import LineModel, equivalent_damping_ratio, line_model
+from vivgym.lines.modes import tension_parameter
 from vivgym.lines.stress import bending_amplitude, poffenberger_swart
+from vivgym.physics.multimode.condensation import condensed_slow_flow
 from vivgym.physics.multimode.lawson import MultiModeLawson
 from vivgym.physics.multimode.slowflow import SlowFlowModel, slow_flow_model
 from vivgym.physics.multimode.steady import SteadyState, envelope, steady_state
 
-__all__ = ["BACKENDS", "LineResponse", "first_damping_ratio", "rom_response", "rom_state",
+__all__ = ["BACKENDS", "LineResponse", "first_damping_ratio", "for_rom", "rom_model",
+           "rom_response", "rom_state",
            "settled_response", "simulate_line", "slowflow_response"]
 
 BACKENDS = ("slowflow", "rom")
@@ -72,7 +76,7 @@ class LineResponse:
     @property
     def dominant_mode(self) -> int:
         """The mode number with the largest modal amplitude."""
-        return int(self.model.basis.modes[int(np.argmax(np.abs(self.y)))])
+        return int(self.model.line_modes[int(np.argmax(np.abs(self.y)))])
 
     def summary(self) -> dict[str, Any]:
         """The JSON of ``vivgym line simulate`` (SI units)."""
@@ -87,7 +91,7 @@ class LineResponse:
                 "yb_m": yb, "stress_pa": stress, "steady": bool(self.steady),
                 "single_frequency": bool(self.coherent),
                 "wind_speed_m_s": self.model.wind_speed,
-                "modes": self.model.basis.modes.tolist(),
+                "modes": self.model.line_modes.tolist(),
                 "modal_antinode_m": (2.0 * math.sqrt(2.0) * np.abs(self.y)
                                      * line.diameter).tolist(),
                 "damping_ratio": self.model.damping_ratio}
@@ -149,8 +153,15 @@ def _span_amplitude(model: LineModel, flow: SlowFlowModel, state: SteadyState) -
 
 
 def line_slow_flow(model: LineModel) -> SlowFlowModel:
-    """The slow flow of a line model: the impedance form when the line has dampers (their
-    branches are heavily damped and may resonate in the band), else the modal form."""
+    """The slow flow of a line model: for a condensed model the sine band with the dampers'
+    point impedances and the modes outside the band eliminated
+    (:func:`~vivgym.physics.multimode.condensation.condensed_slow_flow`); the impedance form
+    when the dampers are in the basis (their branches are heavily damped and may resonate
+    in the band); else the modal form."""
+    if model.condensed:
+        return condensed_slow_flow(model.params, _model_omegas(model), model.basis.modes,
+                                   s=tension_parameter(model.line), unit=model.unit,
+                                   absorbers=model.absorbers)
     form = "impedance" if model.params.n_absorbers else "modal"
     return slow_flow_model(model.params, _model_omegas(model), form=form)
 
@@ -202,6 +213,32 @@ def rom_response(model: LineModel, start: NDArray | None = None, *, decays: floa
     return LineResponse(model=model, y=amplitudes, b=wake,
                         frequency_hz=model.to_hz(omegas[main]), steady=steady,
                         coherent=coherent, y_max_m=y_max * model.line.diameter), x[0]
+
+
+def rom_model(model: LineModel) -> LineModel:
+    """The model the ROM runs: ``model``, or for a condensed one the same line, wind, band
+    size and damping ratio with the dampers in the basis (the ROM integrates their
+    suspended masses)."""
+    if not model.condensed:
+        return model
+    return line_model(model.line, model.wind_speed, model.params.modes,
+                      damping_ratio=model.damping_ratio)
+
+
+def for_rom(response: LineResponse) -> LineResponse:
+    """``response`` on the basis of :func:`rom_model`: a condensed state's cable and wake
+    fields projected on that basis (least squares on a grid of the span), so that
+    :func:`rom_state` can start the ROM from it."""
+    model = rom_model(response.model)
+    if model is response.model:
+        return response
+    top = int(max(model.basis.modes[-1], response.model.basis.modes[-1]))
+    xi = np.linspace(0.0, 1.0, 32 * top + 1)
+    here = np.stack([y(xi) for y in response.model.basis.shapes], axis=-1)
+    there = np.stack([y(xi) for y in model.basis.shapes], axis=-1)
+    fields = here @ np.stack([response.y, response.b], axis=-1)
+    y, b = np.linalg.lstsq(there, fields, rcond=None)[0].T
+    return dataclasses.replace(response, model=model, y=y, b=b)
 
 
 def rom_state(response: LineResponse) -> NDArray[np.float64]:
@@ -275,7 +312,8 @@ def settled_response(line: Line, wind_speed: float | None = None, modes: int = 7
     """
     if damping_ratio is None and line.damping_ratio is None:
         damping_ratio = first_damping_ratio(line, wind_speed)
-    model = line_model(line, wind_speed, modes, damping_ratio=damping_ratio, numbers=numbers)
+    model = line_model(line, wind_speed, modes, damping_ratio=damping_ratio, numbers=numbers,
+                       condensed=bool(line.dampers))
     if line.damping_ratio is not None:
         return slowflow_response(model, start, follow=follow, decays=decays)
     response, state = slowflow_response(model, start, follow=follow, decays=decays,
@@ -342,5 +380,5 @@ def simulate_line(line: Line, wind_speed: float | None = None, modes: int = 7,
         raise ValueError(f"backend: must be one of {', '.join(BACKENDS)}, got {backend!r}")
     response, _ = settled_response(line, wind_speed, modes)
     if backend == "rom":
-        response, _ = rom_response(response.model)
+        response, _ = rom_response(rom_model(response.model))
     return response.summary()

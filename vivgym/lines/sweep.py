@@ -21,7 +21,7 @@ from vivgym.lines.config import Line
 from vivgym.lines.continuation import seeded_points, slowflow_sweep, sweep_rows
 from vivgym.lines.energy_balance import energy_balance
 from vivgym.lines.modes import lock_in
-from vivgym.lines.simulate import LineResponse, rom_response, rom_state
+from vivgym.lines.simulate import LineResponse, for_rom, rom_response, rom_state
 
 __all__ = ["plot_sweeps", "wind_sweep"]
 
@@ -32,7 +32,8 @@ def _rom_rows(responses: list[LineResponse], decays: float,
     for i, r in enumerate(responses):
         if report is not None:
             report(i, r.model.wind_speed)
-        rom, _ = rom_response(r.model, rom_state(r), decays=decays)
+        start = for_rom(r)
+        rom, _ = rom_response(start.model, rom_state(start), decays=decays)
         for key, value in rom.summary().items():
             if key not in ("modes", "modal_antinode_m"):
                 rows.setdefault(key, []).append(value)

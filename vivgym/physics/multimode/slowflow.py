@@ -84,7 +84,9 @@ class SlowFlowModel:
     wake : bool
         Van der Pol wake on.
     form : str
-        ``"modal"`` or ``"impedance"`` (:func:`slow_flow_model`).
+        ``"modal"`` or ``"impedance"`` (:func:`slow_flow_model`), or ``"condensed"`` (the
+        impedance form on a sine band with condensed point impedances,
+        :func:`vivgym.physics.multimode.condensation.condensed_slow_flow`).
     sine_numbers : ndarray of int, shape (K,), optional
         The mode numbers when the basis is the bare span's sines: the wake saturation is
         then summed by the cosine series of :mod:`vivgym.physics.multimode.sine_wake`

@@ -1,0 +1,146 @@
+"""The dampers as condensed point impedances on a sine band
+(:mod:`vivgym.physics.multimode.condensation`): the closed-form Green's function against the
+mode sum, the condensed band against a direct solve on thousands of modes, and what it
+changes on a resonating damper."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from vivgym.lines.config import load_line
+from vivgym.lines.model import line_model
+from vivgym.lines.modes import tension_parameter
+from vivgym.lines.simulate import line_slow_flow
+from vivgym.physics.multimode.condensation import (
+    attachment_motion,
+    condensed_impedance,
+    green_function,
+    out_of_band_receptance,
+    point_impedances,
+)
+
+MODES = np.arange(1, 400_001, dtype=float)
+
+
+def _mode_sum(s, omega_sq, xi, eta, skip=()):
+    n = MODES[~np.isin(MODES, skip)]
+    w2 = (n * np.pi) ** 2 * ((n * np.pi) ** 2 + 2 * s * s)
+    return np.sum(2 * np.sin(n * np.pi * xi) * np.sin(n * np.pi * eta) / (w2 - omega_sq))
+
+
+@pytest.mark.parametrize(("s", "mode", "detune", "damping"),
+                         [(900.0, 100, 1.003, 1e-3), (2e4, 300, 0.999, 0.0),
+                          (5.0, 3, 1.2, 0.05)])
+@pytest.mark.parametrize(("xi", "eta"), [(0.004, 0.004), (0.004, 0.3), (0.71, 0.5)])
+def test_green_function_is_the_mode_sum(s, mode, detune, damping, xi, eta) -> None:
+    w = mode * np.pi * np.sqrt((mode * np.pi) ** 2 + 2 * s * s) * detune
+    omega_sq = w * w - 1j * w * damping * w
+    exact = green_function(s, omega_sq, xi, eta)
+    assert exact == pytest.approx(_mode_sum(s, omega_sq, xi, eta), rel=1e-8)
+
+
+def test_receptance_is_the_sum_outside_the_band() -> None:
+    s, band = 900.0, np.arange(97, 104)
+    w = 100 * np.pi * np.sqrt((100 * np.pi) ** 2 + 2 * s * s) * 1.002
+    omega_sq = w * w - 1j * w * 2e-4 * w
+    points = [0.004, 0.0045, 0.6]
+    r = out_of_band_receptance(s, omega_sq, points, band)
+    direct = np.array([[_mode_sum(s, omega_sq, p, q, skip=band) for q in points]
+                       for p in points])
+    assert np.allclose(r, direct, rtol=1e-8, atol=0)
+    # the band's own terms are most of G near a resonance: leaving them in fails
+    full = green_function(s, omega_sq, 0.6, 0.6)
+    assert abs(full - direct[2, 2]) > 0.5 * abs(direct[2, 2])
+
+
+def _drake_at_4():
+    line = load_line("drake_300m_damper")
+    model = line_model(line, 4.0, 7, damping_ratio=3e-4, condensed=True)
+    flow = line_slow_flow(model)
+    ref, s = model.unit, tension_parameter(line)
+    big, d = flow.expansion * ref, model.params.damping[0, 0] * ref  # in T₀ units
+    ab = model.absorbers
+    S = point_impedances(big, [a.alpha1 for a in ab], [a.alpha2 for a in ab],
+                         [a.k for a in ab], [a.c for a in ab])
+    xi = np.array([a.xi for a in ab])
+    band = model.basis.modes
+    z_band = (band * np.pi) ** 2 * ((band * np.pi) ** 2 + 2 * s * s) - big * big + 1j * big * d
+    # the flow's Z = 2iΩΛ, back in T₀ units
+    z_model = 1j * 2 * flow.expansion * flow.linear * ref**2
+    return s, big, d, xi, S, band, z_band, z_model
+
+
+def test_condensed_band_is_the_damped_cables_receptance() -> None:
+    """On the 7-mode sine band of Drake with its damper at 4 m/s (28 Hz branch resonating),
+    the inverse of the slow flow's ``Z = 2iΩΛ`` is the band's block of the damped cable's
+    receptance, by Woodbury's identity on the whole cable with the closed-form ``G`` at the
+    attachment points (not the band's Schur complement of the module): every factor of the
+    model's time unit is checked."""
+    s, big, d, xi, S, band, z_band, z_model = _drake_at_4()
+    g = green_function(s, big * big - 1j * big * d, xi[:, None], xi[None, :])
+    y = np.sqrt(2) * np.sin(np.pi * np.outer(xi, band))
+    inv = np.diag(1 / z_band)
+    woodbury = inv - inv @ y.T @ np.diag(S) @ np.linalg.solve(np.eye(len(S)) + g @ np.diag(S),
+                                                               y) @ inv
+    received = np.linalg.inv(z_model)
+    assert np.max(np.abs(received - woodbury)) < 1e-10 * np.max(np.abs(woodbury))
+    # the dampers change it by far more than the tolerance
+    assert np.max(np.abs(received - inv)) > 1e-3 * np.max(np.abs(inv))
+    # and the modes outside the band matter: without R the dampers' term is off by 5 %
+    term = z_model - np.diag(z_band)
+    plain = condensed_impedance(y, S, np.zeros((len(S), len(S))))
+    assert np.max(np.abs(plain - term)) > 0.05 * np.max(np.abs(term))
+
+
+def test_direct_solves_on_more_modes_converge_to_the_condensed_band() -> None:
+    """The band's Schur complement of the bare cable's first N sine modes with the damper's
+    point impedances tends to the condensed band as N grows (truncation error ~N^-2.5;
+    0.09 at 1000 modes, 0.023 at 2000, 0.004 at 4000, 6e-4 at 8000)."""
+    s, big, d, xi, S, band, z_band, z_model = _drake_at_4()
+    term = z_model - np.diag(z_band)
+    errors = []
+    for count in (1000, 2000):
+        n = np.arange(1, count + 1)
+        z = (n * np.pi) ** 2 * ((n * np.pi) ** 2 + 2 * s * s) - big * big + 1j * big * d
+        y = np.sqrt(2) * np.sin(np.pi * np.outer(xi, n))
+        full = np.diag(z) + y.T @ np.diag(S) @ y
+        b = np.isin(n, band)
+        schur = full[np.ix_(b, b)] - full[np.ix_(b, ~b)] @ np.linalg.solve(
+            full[np.ix_(~b, ~b)], full[np.ix_(~b, b)])
+        errors.append(np.max(np.abs(schur - np.diag(z_band) - term)) / np.max(np.abs(term)))
+    assert errors[1] < 0.03
+    assert errors[1] < errors[0] / 3
+
+
+def test_a_resonating_damper_moves_its_clamp_as_the_reflected_wave() -> None:
+    """At 4 m/s the damper's 28 Hz branch resonates; its half-power width spans 26 modes.
+    On the sine band with the damper condensed, the slow flow's clamp moves as the wave the
+    damped damper reflects (the energy balance's ``wave_impedance`` clamp, a second
+    method), on 7 modes as on 11, and the amplitude changes by less than 10 % between
+    them. On the undamped coupled modes (the ROM's basis) the clamp barely moves."""
+    from vivgym.lines.energy_balance import clamp_motion
+    from vivgym.lines.simulate import slowflow_response
+
+    line = load_line("drake_300m_damper")
+    damper = line.dampers[0]
+    out = {}
+    for K in (7, 11):
+        model = line_model(line, 4.0, K, damping_ratio=4e-4, condensed=True)
+        response, state = slowflow_response(model)
+        assert state.steady and state.coherent
+        x = attachment_motion(model.params, model.basis.modes, state.a,
+                              s=tension_parameter(line), unit=model.unit,
+                              absorbers=model.absorbers)
+        out[K] = (response.y_max_m, 2 * abs(x[0]) * line.diameter / response.y_max_m,
+                  response.frequency_hz)
+    reflected = clamp_motion(line, damper, 1.0, out[7][2], "wave_impedance")
+    for K in (7, 11):
+        assert out[K][1] == pytest.approx(reflected, rel=0.1), K
+    assert out[11][0] == pytest.approx(out[7][0], rel=0.1)
+    coupled = line_model(line, 4.0, 7, damping_ratio=4e-4)
+    response, state = slowflow_response(coupled)
+    xi = np.array([damper.position / line.span])
+    clamp = 2 * abs(sum(shape(xi)[0] * a for shape, a in
+                        zip(coupled.basis.shapes, response.y, strict=True)))
+    assert clamp * line.diameter / response.y_max_m < 0.5 * reflected

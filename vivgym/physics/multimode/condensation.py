@@ -1,0 +1,206 @@
+"""Point impedances on a band of sine modes, with the modes outside the band condensed.
+
+A damper whose branch resonates near the shedding frequency ``Ω`` pins its clamp: in the
+undamped coupled modes every mode near the resonance has a near-node there, and no
+combination of a narrow band of them moves the clamp as the damped branch does
+(docs/lines.md §10). At one frequency the whole conductor can be kept instead. On the sine
+modes ``Y_n = √2 sin nπξ`` of the bare cable, with the point impedances ``S_p(Ω)`` of the
+dampers (clamp mass and branches) at ``ξ_p``, the harmonic amplitudes ``a_n`` obey::
+
+    z_n a_n + Σ_p Y_n(ξ_p) S_p X_p = f_n,     X_p = Σ_n Y_n(ξ_p) a_n,
+    z_n = ω_n² − Ω² + iΩd                      (d: the uniform damping per unit mass)
+
+The lift acts on the band only (the wake lives on the band's modes), so the modes outside it
+are driven by the dampers alone. Eliminating them exactly (``X = Y_b a_b − R S X``)::
+
+    Z_eff = Z_b + Y_bᵀ S (I + R S)⁻¹ Y_b,     R_pq = Σ_{n ∉ band} Y_n(ξ_p) Y_n(ξ_q)/z_n
+
+``R``, the receptance of the modes outside the band between the attachment points, is the
+cable's Green's function less the band's terms. The Green's function of the pinned
+tensioned beam, ``(∂⁴ − 2s²∂² − Ω²) G = δ(ξ − η)``, is closed-form: with ``a² − b² = −2s²``,
+``a² b² = Ω²`` (``a`` trigonometric, ``b`` hyperbolic, complex with damping),
+``1/(ω_n² − Ω²) = [1/((nπ)² − a²) − 1/((nπ)² + b²)]/(a² + b²)``, and each part is a string's
+Dirichlet Green's function::
+
+    G(ξ, η) = [sin aξ sin a(1−η)/(a sin a) − sinh bξ sinh b(1−η)/(b sinh b)]/(a² + b²),  ξ ≤ η
+
+The condensed form is exact for the linear response at ``Ω`` of the whole conductor with its
+dampers; away from ``Ω`` (the other frequencies of the band, ±1 % apart) ``R`` is taken at
+``Ω``. Tests: ``R`` against the sum over 4·10⁵ modes, and the condensed response against a
+direct solve on 4000 sine modes (``tests/test_condensation.py``).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Sequence
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from vivgym.params import Absorber
+from vivgym.physics.multimode.equations import MultiModeParameters
+from vivgym.physics.multimode.slowflow import SlowFlowModel, slow_flow_model
+
+__all__ = ["attachment_motion", "condensed_impedance", "condensed_slow_flow", "green_function",
+           "out_of_band_receptance", "point_impedances"]
+
+
+def _wavenumbers(omega_sq: complex, s: float) -> tuple[complex, complex]:
+    """``(a, b)`` with ``a² = −s² + sqrt(s⁴ + Ω²)``, ``b² = s² + sqrt(s⁴ + Ω²)`` (complex ``Ω²``;
+    ``a² = Ω²/b²``, without the cancellation of ``−s² + sqrt(s⁴ + Ω²)`` at high tension)."""
+    b_sq = s * s + np.sqrt(complex(s) ** 4 + omega_sq)
+    return np.sqrt(omega_sq / b_sq), np.sqrt(b_sq)
+
+
+def _sinh_ratio(b: complex, lo: NDArray, hi: NDArray) -> NDArray[np.complex128]:
+    """``sinh(b lo) sinh(b(1 − hi))/sinh b`` for ``lo ≤ hi``, without overflow at large
+    ``Re b``: ``e^{−b(hi−lo)}(1 − e^{−2b lo})(1 − e^{−2b(1−hi)})/(2(1 − e^{−2b}))``."""
+    return (np.exp(-b * (hi - lo)) * (1.0 - np.exp(-2.0 * b * lo))
+            * (1.0 - np.exp(-2.0 * b * (1.0 - hi))) / (2.0 * (1.0 - np.exp(-2.0 * b))))
+
+
+def green_function(s: float, omega_sq: complex, xi: ArrayLike, eta: ArrayLike
+                   ) -> NDArray[np.complex128]:
+    """``G(ξ, η)``: the harmonic response at ``ξ`` of the pinned cable (tension parameter
+    ``s``) to a unit point force at ``η``, ``Σ_n Y_n(ξ) Y_n(η)/(ω_n² − Ω²)`` (module
+    docstring; time unit ``T₀``, unit modal masses).
+
+    Parameters
+    ----------
+    s : float
+        Tension parameter ``s = L sqrt(H/(2EI))`` [-].
+    omega_sq : complex
+        ``Ω² − iΩd`` [-]: the squared frequency, less ``iΩ`` times a uniform damping ``d``
+        per unit mass. Not a natural frequency of the bare cable.
+    xi, eta : array_like
+        Positions in ``[0, 1]`` (broadcast).
+    """
+    a, b = _wavenumbers(complex(omega_sq), float(s))
+    xi, eta = np.broadcast_arrays(np.asarray(xi, dtype=float), np.asarray(eta, dtype=float))
+    lo, hi = np.minimum(xi, eta), np.maximum(xi, eta)
+    string = np.sin(a * lo) * np.sin(a * (1.0 - hi)) / (a * np.sin(a))
+    layer = _sinh_ratio(b, lo, hi) / b
+    return (string - layer) / (a * a + b * b)
+
+
+def out_of_band_receptance(s: float, omega_sq: complex, points: ArrayLike,
+                           band: ArrayLike) -> NDArray[np.complex128]:
+    """``R_pq = G(ξ_p, ξ_q) − Σ_{n ∈ band} Y_n(ξ_p) Y_n(ξ_q)/(ω_n² − Ω²)``: the receptance of
+    the sine modes outside ``band`` between the attachment points (module docstring).
+
+    Parameters
+    ----------
+    s, omega_sq
+        As :func:`green_function`.
+    points : array_like, shape (n,)
+        ``ξ_p``.
+    band : array_like of int
+        The band's mode numbers.
+    """
+    xi = np.asarray(points, dtype=float)
+    n = np.asarray(band, dtype=float)
+    omega_n_sq = (n * np.pi) ** 2 * ((n * np.pi) ** 2 + 2.0 * s * s)
+    y = np.sqrt(2.0) * np.sin(np.pi * np.outer(xi, n))  # (n_points, K)
+    inside = (y / (omega_n_sq - omega_sq)) @ y.T
+    return green_function(s, omega_sq, xi[:, None], xi[None, :]) - inside
+
+
+def point_impedances(omega: float, alpha1: ArrayLike, alpha2: ArrayLike, k: ArrayLike,
+                     c: ArrayLike) -> NDArray[np.complex128]:
+    """``S_p(Ω) = −α1p Ω² − κ_p α2p Ω²/(κ_p − α2p Ω²)``, ``κ_p = k_p + iΩc_p``: the force each
+    absorber (its in-span mass and its suspended mass on spring and dashpot) applies per
+    unit harmonic displacement of its attachment point, in the units of ``k_p``."""
+    a1, a2, kk, cc = (np.asarray(v, dtype=float) for v in (alpha1, alpha2, k, c))
+    kappa = kk + 1j * omega * cc
+    return -a1 * omega**2 - kappa * a2 * omega**2 / (kappa - a2 * omega**2)
+
+
+def condensed_impedance(y_band: NDArray, impedances: NDArray, receptance: NDArray
+                        ) -> NDArray[np.complex128]:
+    """``Y_bᵀ S (I + R S)⁻¹ Y_b``: the dampers' term of the band's impedance with the modes
+    outside the band eliminated (module docstring); ``y_band`` is ``Y_n(ξ_p)``, ``(n, K)``."""
+    S = np.diag(np.asarray(impedances, dtype=complex))
+    n = len(impedances)
+    return y_band.T @ (S @ np.linalg.solve(np.eye(n) + receptance @ S, y_band))
+
+
+def condensed_slow_flow(params: MultiModeParameters, near: NDArray, band: ArrayLike, *,
+                        s: float, unit: float, absorbers: Sequence[Absorber]
+                        ) -> SlowFlowModel:
+    """The slow flow of a cable on the sine band ``band`` with ``absorbers`` as condensed
+    point impedances at ``Ω = ω̄_s`` (module docstring): the impedance form of
+    :func:`~vivgym.physics.multimode.slowflow.slow_flow_model` on ``params`` (the bare
+    cable's band: no absorbers, unit overlap, uniform damping) with the dampers' term
+    ``Y_bᵀ S (I + R S)⁻¹ Y_b`` added to ``Z``.
+
+    Parameters
+    ----------
+    params : MultiModeParameters
+        The bare band, time in units of ``T₀/unit``.
+    near : ndarray, shape (K,)
+        The band's frequencies in that unit.
+    band : array_like of int
+        The band's mode numbers (``Y_n = √2 sin nπξ``).
+    s : float
+        Tension parameter.
+    unit : float
+        ``ω̄_ref``: the model's time unit is ``T₀/unit`` (``MultiModeParameters.in_time_unit``
+        with ``1/unit``); ``absorbers`` are in units of ``T₀``.
+    absorbers : sequence of Absorber
+        Linear absorbers (``γ_p = 0``): their in-span and suspended masses, springs and
+        dashpots make ``S_p``.
+    """
+    flow = slow_flow_model(_check_band(params, absorbers), near, form="impedance")
+    y_band, impedances, receptance = _condensed_dampers(params, band, flow.expansion,
+                                                        s=s, unit=unit, absorbers=absorbers)
+    term = condensed_impedance(y_band, impedances, receptance)
+    return dataclasses.replace(flow, linear=flow.linear - 1j * (flow.gain @ term),
+                               form="condensed")
+
+
+def attachment_motion(params: MultiModeParameters, band: ArrayLike, a: NDArray, *, s: float,
+                      unit: float, absorbers: Sequence[Absorber]) -> NDArray[np.complex128]:
+    """``X = (I + R S)⁻¹ Y_b a``: the complex amplitudes of the attachment points of
+    :func:`condensed_slow_flow`'s ``absorbers`` when the band vibrates with ``a`` (the
+    modes outside the band included; arguments as there)."""
+    _check_band(params, absorbers)
+    y_band, impedances, receptance = _condensed_dampers(params, band, params.omega_s, s=s,
+                                                        unit=unit, absorbers=absorbers)
+    n = len(impedances)
+    return np.linalg.solve(np.eye(n) + receptance @ np.diag(impedances),
+                           y_band @ np.asarray(a, dtype=complex))
+
+
+def _check_band(params: MultiModeParameters, absorbers: Sequence[Absorber]
+                ) -> MultiModeParameters:
+    if params.n_absorbers:
+        raise ValueError("params: the band of the bare cable (the absorbers enter as "
+                         "point impedances)")
+    if any(a.gamma != 0.0 for a in absorbers):
+        raise ValueError("absorbers: the condensed form needs linear absorbers (gamma = 0)")
+    K = params.modes
+    d = float(params.damping[0, 0])
+    if not (np.allclose(params.overlap, np.eye(K), rtol=0.0, atol=1e-12)
+            and np.allclose(params.damping, d * np.eye(K), rtol=1e-12, atol=0.0)):
+        raise ValueError("params: the condensed form needs the sine band (unit overlap) "
+                         "and a uniform damping")
+    return params
+
+
+def _condensed_dampers(params: MultiModeParameters, band: ArrayLike, big: float, *,
+                       s: float, unit: float, absorbers: Sequence[Absorber]
+                       ) -> tuple[NDArray, NDArray, NDArray]:
+    """``Y_b`` (n, K), ``S(Ω)`` (n,) and ``R`` (n, n) at ``Ω = big``, in the model's units."""
+    numbers = np.asarray(band, dtype=np.int64)
+    d = float(params.damping[0, 0])
+    xi = np.array([a.xi for a in absorbers], dtype=float)
+    impedances = point_impedances(big, [a.alpha1 for a in absorbers],
+                                  [a.alpha2 for a in absorbers],
+                                  [a.k / unit**2 for a in absorbers],
+                                  [a.c / unit for a in absorbers])
+    # R in T₀ units at Ω² − iΩd (each scaled by unit²), then in the model's
+    receptance = unit**2 * out_of_band_receptance(s, unit**2 * (big * big - 1j * big * d),
+                                                  xi, numbers)
+    y_band = np.sqrt(2.0) * np.sin(np.pi * np.outer(xi, numbers))
+    return y_band, impedances, receptance
