@@ -29,6 +29,18 @@ def test_console_script_is_installed() -> None:
     assert "modes" in result.stdout and "simulate" in result.stdout
 
 
+def test_a_closed_pipe_stops_quietly() -> None:
+    """``vivgym ... | head``: the reader closes the pipe before the JSON is written; the
+    command stops with the shell's SIGPIPE status and nothing on stderr."""
+    proc = subprocess.Popen([sys.executable, "-m", "vivgym", "line", "modes", "drake_300m",
+                             "--count", "300", "--json"], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+    proc.stdout.close()
+    err = proc.stderr.read()
+    assert proc.wait(timeout=120) == 141
+    assert err == ""
+
+
 @pytest.mark.parametrize("config", PAPER_CONFIGS, ids=lambda p: p.stem)
 def test_modes_runs_on_every_paper_config(config: Path,
                                           capsys: pytest.CaptureFixture[str]) -> None:

@@ -4,6 +4,8 @@ train | evaluate | main | sweep | line``."""
 from __future__ import annotations
 
 import argparse
+import contextlib
+import os
 import sys
 from collections.abc import Sequence
 
@@ -44,10 +46,21 @@ def main(argv: Sequence[str] | None = None) -> int:
     except ValueError as exc:
         print(f"vivgym {args.command}: error: {exc}", file=sys.stderr)
         return 2
+    except BrokenPipeError:  # the reader went away (``vivgym line modes ... | head``)
+        _silence_stdout()
+        return 141  # a shell's status for a writer stopped by SIGPIPE (128 + 13)
     except OSError as exc:  # a file named on the command line that cannot be read/written
         where = f"{exc.filename}: " if exc.filename else ""
         print(f"vivgym {args.command}: error: {where}{exc.strerror or exc}", file=sys.stderr)
         return 2
+
+
+def _silence_stdout() -> None:
+    """Point standard output at the null device, so that the interpreter's flush at exit
+    does not meet the closed pipe again."""
+    # no file descriptor to point (a test's capture): nothing to flush there either
+    with contextlib.suppress(OSError, ValueError, AttributeError):
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
 
 
 if __name__ == "__main__":  # pragma: no cover
