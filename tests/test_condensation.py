@@ -144,3 +144,23 @@ def test_a_resonating_damper_moves_its_clamp_as_the_reflected_wave() -> None:
     clamp = 2 * abs(sum(shape(xi)[0] * a for shape, a in
                         zip(coupled.basis.shapes, response.y, strict=True)))
     assert clamp * line.diameter / response.y_max_m < 0.5 * reflected
+
+
+def test_a_condensed_state_starts_the_rom_on_its_own_basis() -> None:
+    """``for_rom``: the condensed slow flow's state at 5 m/s (no branch resonating), put on
+    the ROM's basis of undamped coupled modes with the branches, keeps its span amplitude
+    within 10 % (the coupled modes are not the sines: the damper shifts their standing
+    waves; 4.4 % here) and its frequency; the ROM's state has the branches' coordinates."""
+    from vivgym.lines.simulate import for_rom, rom_state, slowflow_response
+
+    line = load_line("drake_300m_damper")
+    model = line_model(line, 5.0, 3, damping_ratio=4e-4, condensed=True)
+    response, _ = slowflow_response(model)
+    moved = for_rom(response)
+    assert moved.model.params.n_absorbers == 2 and not moved.model.condensed
+    assert moved.frequency_hz == response.frequency_hz
+    assert moved.model.damping_ratio == 4e-4
+    span = 2 * np.max(np.abs(moved.model.basis.sampled @ moved.y)) * line.diameter
+    assert span == pytest.approx(response.y_max_m, rel=0.1)
+    assert len(rom_state(moved)) == 4 * 3 + 2 * 2
+    assert for_rom(moved) is moved

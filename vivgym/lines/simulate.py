@@ -216,13 +216,16 @@ def rom_response(model: LineModel, start: NDArray | None = None, *, decays: floa
 
 
 def rom_model(model: LineModel) -> LineModel:
-    """The model the ROM runs: ``model``, or for a condensed one the same line, wind, band
-    size and damping ratio with the dampers in the basis (the ROM integrates their
-    suspended masses)."""
+    """The model the ROM runs: ``model``, or for a condensed one the same line, wind and
+    damping ratio with the dampers in the basis (the ROM integrates their suspended
+    masses), on the line's modes nearest the sine band's (:attr:`LineModel.line_modes`;
+    the modes nearest the shedding frequency if two sines share one)."""
     if not model.condensed:
         return model
+    numbers = model.line_modes
     return line_model(model.line, model.wind_speed, model.params.modes,
-                      damping_ratio=model.damping_ratio)
+                      damping_ratio=model.damping_ratio,
+                      numbers=numbers if len(set(numbers.tolist())) == len(numbers) else None)
 
 
 def for_rom(response: LineResponse) -> LineResponse:
