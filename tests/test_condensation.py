@@ -116,9 +116,10 @@ def test_direct_solves_on_more_modes_converge_to_the_condensed_band() -> None:
 def test_a_resonating_damper_moves_its_clamp_as_the_reflected_wave() -> None:
     """At 4 m/s the damper's 28 Hz branch resonates; its half-power width spans 26 modes.
     On the sine band with the damper condensed, the slow flow's clamp moves as the wave the
-    damped damper reflects (the energy balance's ``wave_impedance`` clamp, a second
-    method), on 7 modes as on 11, and the amplitude changes by less than 10 % between
-    them. On the undamped coupled modes (the ROM's basis) the clamp barely moves."""
+    damped damper reflects (the energy balance's ``wave_impedance`` clamp of a taut string,
+    a second method: 7 % below it on 7 modes, 10 % on 11), and the amplitude changes by
+    less than 10 % between them. On the undamped coupled modes (the ROM's basis) the
+    clamp moves less than half as much."""
     from vivgym.lines.energy_balance import clamp_motion
     from vivgym.lines.simulate import slowflow_response
 
@@ -129,14 +130,15 @@ def test_a_resonating_damper_moves_its_clamp_as_the_reflected_wave() -> None:
         model = line_model(line, 4.0, K, damping_ratio=4e-4, condensed=True)
         response, state = slowflow_response(model)
         assert state.steady and state.coherent
-        x = attachment_motion(model.params, model.basis.modes, state.a,
-                              s=tension_parameter(line), unit=model.unit,
-                              absorbers=model.absorbers)
+        there = response.model  # the dampers at the response frequency
+        x = attachment_motion(there.params, there.basis.modes, state.a,
+                              s=tension_parameter(line), unit=there.unit,
+                              absorbers=there.absorbers, frequency=there.damper_omega)
         out[K] = (response.y_max_m, 2 * abs(x[0]) * line.diameter / response.y_max_m,
                   response.frequency_hz)
     reflected = clamp_motion(line, damper, 1.0, out[7][2], "wave_impedance")
     for K in (7, 11):
-        assert out[K][1] == pytest.approx(reflected, rel=0.1), K
+        assert out[K][1] == pytest.approx(reflected, rel=0.15), K
     assert out[11][0] == pytest.approx(out[7][0], rel=0.1)
     coupled = line_model(line, 4.0, 7, damping_ratio=4e-4)
     response, state = slowflow_response(coupled)
@@ -164,3 +166,29 @@ def test_a_condensed_state_starts_the_rom_on_its_own_basis() -> None:
     assert span == pytest.approx(response.y_max_m, rel=0.1)
     assert len(rom_state(moved)) == 4 * 3 + 2 * 2
     assert for_rom(moved) is moved
+
+
+def test_a_relative_equilibrium_sees_its_dampers_at_its_own_frequency() -> None:
+    """At 4 m/s the response lies about one mode spacing below the wake's ω̄_s, where the
+    modes just outside the band make the dampers' term differ by tens of per cent:
+    ``slowflow_response`` re-evaluates it at the relative equilibrium's frequency until the
+    two agree, and the flow built there has that state as a stable root."""
+    from vivgym.lines.simulate import _model_omegas, slowflow_response
+    from vivgym.physics.multimode.slowflow import slow_flow_model
+    from vivgym.physics.multimode.steady import relative_equilibrium
+
+    line = load_line("drake_300m_damper")
+    model = line_model(line, 4.0, 7, damping_ratio=4e-4, condensed=True)
+    response, state = slowflow_response(model)
+    assert state.steady and state.coherent
+    there = response.model
+    omega = there.params.omega_s + state.nu
+    assert there.damper_frequency == pytest.approx(omega, rel=1e-5)
+    assert abs(omega / there.params.omega_s - 1) > 5e-3  # far from where it started
+    flow = line_slow_flow(there)
+    _, nu, ok, stable = relative_equilibrium(flow, np.concatenate([state.a, state.b]))
+    assert ok and stable and nu == pytest.approx(state.nu, abs=1e-8)
+    # the dampers' term at ω̄_s is off by more than 10 % of the term at the response
+    bare = slow_flow_model(model.params, _model_omegas(model), form="impedance").linear
+    at_response, at_wake = flow.linear - bare, line_slow_flow(model).linear - bare
+    assert np.max(np.abs(at_wake - at_response)) > 0.1 * np.max(np.abs(at_response))

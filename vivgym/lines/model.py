@@ -93,6 +93,10 @@ class LineModel:
         Modal self-damping ratio ``ζ`` used.
     absorbers : tuple of Absorber
         The dampers' branches in model form (time unit ``T₀``).
+    damper_frequency : float or None
+        Where a condensed model's dampers and the modes outside its band are evaluated, in
+        the model's time unit (``None``: the wake's ``ω̄_s``; a relative equilibrium then
+        moves it to its own frequency).
 
     A model is *condensed* when its basis is the bare cable's sine band and its absorbers
     are left out of ``params``: its slow flow takes them as point impedances, the modes
@@ -108,6 +112,7 @@ class LineModel:
     time_unit: float
     damping_ratio: float
     absorbers: tuple[Absorber, ...]
+    damper_frequency: float | None = None
 
     @property
     def condensed(self) -> bool:
@@ -143,6 +148,16 @@ class LineModel:
         damping = p.damping + 2.0 * (zeta - self.damping_ratio) * p.overlap
         return dataclasses.replace(self, params=dataclasses.replace(p, damping=damping),
                                    damping_ratio=float(zeta))
+
+    @property
+    def damper_omega(self) -> float:
+        """``damper_frequency``, else the wake's ``ω̄_s`` (the slow flow's expansion
+        frequency)."""
+        return self.params.omega_s if self.damper_frequency is None else self.damper_frequency
+
+    def with_damper_frequency(self, omega: float) -> LineModel:
+        """The same model with its condensed dampers evaluated at ``omega`` (model units)."""
+        return dataclasses.replace(self, damper_frequency=float(omega))
 
     def to_hz(self, omega: float) -> float:
         """A frequency of the model's time unit in Hz."""

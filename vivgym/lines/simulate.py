@@ -134,9 +134,18 @@ def slowflow_response(model: LineModel, start: NDArray | None = None, *, follow:
             current["model"], current["flow"] = new, line_slow_flow(new)
         return current["flow"]
 
+    tuning = None if retune is None else flow_retune
     state = steady_state(flow, z0, follow=follow and start is not None,
-                         max_time=decays / slowest,
-                         retune=None if retune is None else flow_retune)
+                         max_time=decays / slowest, retune=tuning)
+    for _ in range(_FREQUENCY_ITERATIONS):  # a condensed model's dampers at the frequency
+        if not (state.steady and state.coherent):  # of its relative equilibrium
+            break
+        new = _at_response_frequency(current["model"], state.nu)
+        if new is current["model"]:
+            break
+        current["model"], current["flow"] = new, line_slow_flow(new)
+        state = steady_state(current["flow"], np.concatenate([state.a, state.b]), follow=True,
+                             max_time=decays / slowest, retune=tuning)
     model, flow = current["model"], current["flow"]
     cable = flow.cable @ state.a
     response = LineResponse(model=model, y=cable, b=state.b,
@@ -144,6 +153,27 @@ def slowflow_response(model: LineModel, start: NDArray | None = None, *, follow:
                             steady=state.steady, coherent=state.coherent,
                             y_max_m=_span_amplitude(model, flow, state))
     return response, state
+
+
+_FREQUENCY_TOL = 1e-5
+"""Relative distance of a condensed model's damper frequency from a relative equilibrium's
+frequency below which the equilibrium stands (0.2–0.5 % of Drake's mode spacing at
+1–7 m/s)."""
+_FREQUENCY_ITERATIONS = 8
+"""Most re-evaluations of a condensed model's dampers at a relative equilibrium's
+frequency."""
+
+
+def _at_response_frequency(model: LineModel, nu: float) -> LineModel:
+    """A condensed ``model`` with its dampers at the response frequency ``ω̄_s + ν``, or
+    ``model`` itself when they are within :data:`_FREQUENCY_TOL` of it already, or when it
+    is not condensed."""
+    if not model.condensed:
+        return model
+    target = model.params.omega_s + nu
+    if abs(target - model.damper_omega) <= _FREQUENCY_TOL * model.params.omega_s:
+        return model
+    return model.with_damper_frequency(target)
 
 
 def _span_amplitude(model: LineModel, flow: SlowFlowModel, state: SteadyState) -> float:
@@ -161,7 +191,7 @@ def line_slow_flow(model: LineModel) -> SlowFlowModel:
     if model.condensed:
         return condensed_slow_flow(model.params, _model_omegas(model), model.basis.modes,
                                    s=tension_parameter(model.line), unit=model.unit,
-                                   absorbers=model.absorbers)
+                                   absorbers=model.absorbers, frequency=model.damper_omega)
     form = "impedance" if model.params.n_absorbers else "modal"
     return slow_flow_model(model.params, _model_omegas(model), form=form)
 

@@ -24,10 +24,18 @@ Dirichlet Green's function::
 
     G(ξ, η) = [sin aξ sin a(1−η)/(a sin a) − sinh bξ sinh b(1−η)/(b sinh b)]/(a² + b²),  ξ ≤ η
 
-The condensed form is exact for the linear response at ``Ω`` of the whole conductor with its
-dampers; away from ``Ω`` (the other frequencies of the band, ±1 % apart) ``R`` is taken at
-``Ω``. Tests: ``R`` against the sum over 4·10⁵ modes, and the condensed response against a
-direct solve on 4000 sine modes (``tests/test_condensation.py``).
+The condensed form is exact for the linear response at the frequency where ``S`` and ``R``
+are evaluated, of the whole conductor with its dampers. ``R`` changes on the scale of the
+band's spacing (through the modes just outside it), so a relative equilibrium at
+``ω̄_s + ν`` is iterated until they are taken at its own frequency
+(:func:`vivgym.lines.simulate.slowflow_response`). The modes of a multi-frequency state see
+them at one frequency (``ω̄_s``, or where the last relative equilibrium left them): a
+first-order slope instead would give the flow a spurious growing mode
+(:func:`condensed_slow_flow`).
+
+Tests (``tests/test_condensation.py``): ``G`` and ``R`` against the sum over 4·10⁵ modes,
+the condensed band against Woodbury's identity on the whole cable and against direct solves
+on thousands of sine modes, and a relative equilibrium against its own frequency.
 """
 
 from __future__ import annotations
@@ -126,8 +134,8 @@ def condensed_impedance(y_band: NDArray, impedances: NDArray, receptance: NDArra
 
 
 def condensed_slow_flow(params: MultiModeParameters, near: NDArray, band: ArrayLike, *,
-                        s: float, unit: float, absorbers: Sequence[Absorber]
-                        ) -> SlowFlowModel:
+                        s: float, unit: float, absorbers: Sequence[Absorber],
+                        frequency: float | None = None) -> SlowFlowModel:
     """The slow flow of a cable on the sine band ``band`` with ``absorbers`` as condensed
     point impedances at ``Ω = ω̄_s`` (module docstring): the impedance form of
     :func:`~vivgym.physics.multimode.slowflow.slow_flow_model` on ``params`` (the bare
@@ -150,23 +158,37 @@ def condensed_slow_flow(params: MultiModeParameters, near: NDArray, band: ArrayL
     absorbers : sequence of Absorber
         Linear absorbers (``γ_p = 0``): their in-span and suspended masses, springs and
         dashpots make ``S_p``.
+    frequency : float, optional
+        Where ``S`` and ``R`` are evaluated (default the expansion frequency ``ω̄_s``).
+
+    Notes
+    -----
+    The flow's ``2iΩM A'`` carries the band's own frequency dependence, not the dampers'
+    term's, which varies on the scale of the band's spacing through the modes just outside
+    it: a relative equilibrium at ``ω̄_s + ν`` needs ``frequency = ω̄_s + ν``
+    (:func:`vivgym.lines.simulate.slowflow_response` iterates to it). Its slope is left out
+    on purpose: ``M − T'/(2Ω)`` in place of ``M`` gives the flow a spurious growing mode
+    (at 4 m/s on Drake, a growth rate of 0.011), the first-order expansion of a term that
+    is not linear over one spacing.
     """
     flow = slow_flow_model(_check_band(params, absorbers), near, form="impedance")
-    y_band, impedances, receptance = _condensed_dampers(params, band, flow.expansion,
-                                                        s=s, unit=unit, absorbers=absorbers)
-    term = condensed_impedance(y_band, impedances, receptance)
+    at = flow.expansion if frequency is None else float(frequency)
+    term = condensed_impedance(*_condensed_dampers(params, band, at, s=s, unit=unit,
+                                                   absorbers=absorbers))
     return dataclasses.replace(flow, linear=flow.linear - 1j * (flow.gain @ term),
                                form="condensed")
 
 
 def attachment_motion(params: MultiModeParameters, band: ArrayLike, a: NDArray, *, s: float,
-                      unit: float, absorbers: Sequence[Absorber]) -> NDArray[np.complex128]:
+                      unit: float, absorbers: Sequence[Absorber],
+                      frequency: float | None = None) -> NDArray[np.complex128]:
     """``X = (I + R S)⁻¹ Y_b a``: the complex amplitudes of the attachment points of
     :func:`condensed_slow_flow`'s ``absorbers`` when the band vibrates with ``a`` (the
     modes outside the band included; arguments as there)."""
     _check_band(params, absorbers)
-    y_band, impedances, receptance = _condensed_dampers(params, band, params.omega_s, s=s,
-                                                        unit=unit, absorbers=absorbers)
+    at = params.omega_s if frequency is None else float(frequency)
+    y_band, impedances, receptance = _condensed_dampers(params, band, at, s=s, unit=unit,
+                                                        absorbers=absorbers)
     n = len(impedances)
     return np.linalg.solve(np.eye(n) + receptance @ np.diag(impedances),
                            y_band @ np.asarray(a, dtype=complex))
