@@ -47,8 +47,13 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from vivgym.params import Absorber
+from vivgym.physics.beam import bare_frequency
 from vivgym.physics.multimode.equations import MultiModeParameters
-from vivgym.physics.multimode.slowflow import SlowFlowModel, slow_flow_model
+from vivgym.physics.multimode.slowflow import (
+    SlowFlowModel,
+    slow_flow_model,
+    suspended_stiffness,
+)
 
 __all__ = ["attachment_motion", "condensed_impedance", "condensed_slow_flow", "green_function",
            "out_of_band_receptance", "point_impedances"]
@@ -108,7 +113,7 @@ def out_of_band_receptance(s: float, omega_sq: complex, points: ArrayLike,
     """
     xi = np.asarray(points, dtype=float)
     n = np.asarray(band, dtype=float)
-    omega_n_sq = (n * np.pi) ** 2 * ((n * np.pi) ** 2 + 2.0 * s * s)
+    omega_n_sq = bare_frequency(n, s) ** 2
     y = np.sqrt(2.0) * np.sin(np.pi * np.outer(xi, n))  # (n_points, K)
     inside = (y / (omega_n_sq - omega_sq)) @ y.T
     return green_function(s, omega_sq, xi[:, None], xi[None, :]) - inside
@@ -119,9 +124,8 @@ def point_impedances(omega: float, alpha1: ArrayLike, alpha2: ArrayLike, k: Arra
     """``S_p(Ω) = −α1p Ω² − κ_p α2p Ω²/(κ_p − α2p Ω²)``, ``κ_p = k_p + iΩc_p``: the force each
     absorber (its in-span mass and its suspended mass on spring and dashpot) applies per
     unit harmonic displacement of its attachment point, in the units of ``k_p``."""
-    a1, a2, kk, cc = (np.asarray(v, dtype=float) for v in (alpha1, alpha2, k, c))
-    kappa = kk + 1j * omega * cc
-    return -a1 * omega**2 - kappa * a2 * omega**2 / (kappa - a2 * omega**2)
+    return (-np.asarray(alpha1, dtype=float) * omega**2
+            + suspended_stiffness(omega, alpha2, k, c))
 
 
 def condensed_impedance(y_band: NDArray, impedances: NDArray, receptance: NDArray

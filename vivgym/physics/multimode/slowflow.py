@@ -35,7 +35,7 @@ from functools import cached_property
 
 import numba
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
 from vivgym.physics.multimode.equations import MultiModeParameters
 from vivgym.physics.multimode.sine_wake import (
@@ -46,7 +46,8 @@ from vivgym.physics.multimode.sine_wake import (
 )
 
 __all__ = ["SlowFlowModel", "absorber_dynamic_stiffness", "coupled_modes",
-           "free_wake_phase_rate", "slow_flow_model", "slow_jacobian", "slow_rhs"]
+           "free_wake_phase_rate", "slow_flow_model", "slow_jacobian", "slow_rhs",
+           "suspended_stiffness"]
 
 
 @dataclass(frozen=True)
@@ -211,8 +212,16 @@ def absorber_dynamic_stiffness(params: MultiModeParameters, omega: float
                                ) -> NDArray[np.complex128]:
     """``S_p(ω) = −κ_p α2p ω²/(κ_p − α2p ω²)``, ``κ_p = k_p + iωc_p``: the force each
     suspended absorber applies per unit harmonic displacement of its attachment point."""
-    kappa = params.k + 1j * omega * params.c
-    return -kappa * params.alpha2 * omega ** 2 / (kappa - params.alpha2 * omega ** 2)
+    return suspended_stiffness(omega, params.alpha2, params.k, params.c)
+
+
+def suspended_stiffness(omega: float, alpha2: ArrayLike, k: ArrayLike, c: ArrayLike
+                        ) -> NDArray[np.complex128]:
+    """``−κ α2 ω²/(κ − α2 ω²)``, ``κ = k + iωc``: the dynamic stiffness of suspended masses
+    ``alpha2`` on springs ``k`` and dashpots ``c`` at ``omega`` (elementwise)."""
+    kappa = np.asarray(k, dtype=float) + 1j * omega * np.asarray(c, dtype=float)
+    alpha2 = np.asarray(alpha2, dtype=float)
+    return -kappa * alpha2 * omega ** 2 / (kappa - alpha2 * omega ** 2)
 
 
 def slow_flow_model(params: MultiModeParameters, near: NDArray[np.float64],
