@@ -148,24 +148,78 @@ def test_a_resonating_damper_moves_its_clamp_as_the_reflected_wave() -> None:
     assert clamp * line.diameter / response.y_max_m < 0.5 * reflected
 
 
-def test_a_condensed_state_starts_the_rom_on_its_own_basis() -> None:
-    """``for_rom``: the condensed slow flow's state at 5 m/s (no branch resonating), put on
-    the ROM's basis of undamped coupled modes with the branches, keeps its span amplitude
-    within 10 % (the coupled modes are not the sines: the damper shifts their standing
-    waves; 4.4 % here) and its frequency; the ROM's state has the branches' coordinates."""
-    from vivgym.lines.simulate import for_rom, rom_state, slowflow_response
+def test_matched_elements_are_passive_and_exact_at_their_frequency() -> None:
+    """The ROM's mass, spring and dashpot matrices of the damper at 4 m/s (the dampers'
+    term mass-like in some directions, stiff in others): their impedance at ``Ω`` is the
+    condensed term to 1e-12, ``M`` and ``K`` are positive semi-definite, and the ROM's
+    receptance at ``Ω`` is the band's block of the damped cable's, by Woodbury's identity on
+    the whole cable (as the slow flow's)."""
+    from vivgym.physics.multimode.condensation import matched_elements, matched_rom_parameters
+
+    s, big, d, xi, S, band, z_band, z_model = _drake_at_4()
+    term = z_model - np.diag(z_band)
+    mass, stiffness, damping = matched_elements(term, big)
+    assert np.max(np.abs(stiffness - big**2 * mass + 1j * big * damping - term)) < (
+        1e-12 * np.max(np.abs(term)))
+    for matrix in (mass, stiffness, damping):
+        assert np.allclose(matrix, matrix.T, rtol=0, atol=1e-14 * np.max(np.abs(term)))
+        assert np.linalg.eigvalsh(matrix).min() >= -1e-12 * np.max(np.abs(matrix))
+    assert np.any(mass != 0) and np.any(stiffness != 0)  # both kinds occur here
+    with pytest.raises(ValueError, match="term"):
+        matched_elements(np.conj(term), big)  # an active "damper"
+    # the ROM's parameters, in the model's time unit, against Woodbury
+    line = load_line("drake_300m_damper")
+    model = line_model(line, 4.0, 7, damping_ratio=3e-4, condensed=True)
+    ref = model.unit
+    rom = matched_rom_parameters(model.params, band, s=s, unit=ref,
+                                 absorbers=model.absorbers, frequency=big / ref)
+    w = big / ref
+    received = np.linalg.inv(rom.stiffness - w * w * rom.mass + 1j * w * rom.damping) / ref**2
+    g = green_function(s, big * big - 1j * big * d, xi[:, None], xi[None, :])
+    y = np.sqrt(2) * np.sin(np.pi * np.outer(xi, band))
+    inv = np.diag(1 / z_band)
+    woodbury = inv - inv @ y.T @ np.diag(S) @ np.linalg.solve(np.eye(len(S)) + g @ np.diag(S),
+                                                               y) @ inv
+    assert np.max(np.abs(received - woodbury)) < 1e-10 * np.max(np.abs(woodbury))
+
+
+def test_the_rom_of_a_condensed_state_runs_on_the_same_band() -> None:
+    """``for_rom``: the condensed slow flow's state at 5 m/s keeps its band, amplitudes and
+    frequency; the ROM's model is the matched one (no suspended masses to integrate), and
+    the ROM's damping exceeds the bare band's by the dashpot."""
+    from vivgym.lines.simulate import for_rom, rom_model, rom_state, slowflow_response
 
     line = load_line("drake_300m_damper")
     model = line_model(line, 5.0, 3, damping_ratio=4e-4, condensed=True)
     response, _ = slowflow_response(model)
     moved = for_rom(response)
-    assert moved.model.params.n_absorbers == 2 and not moved.model.condensed
-    assert moved.frequency_hz == response.frequency_hz
-    assert moved.model.damping_ratio == 4e-4
-    span = 2 * np.max(np.abs(moved.model.basis.sampled @ moved.y)) * line.diameter
-    assert span == pytest.approx(response.y_max_m, rel=0.1)
-    assert len(rom_state(moved)) == 4 * 3 + 2 * 2
-    assert for_rom(moved) is moved
+    assert moved.model.matched and moved.model.params.n_absorbers == 0
+    assert np.array_equal(moved.model.basis.modes, response.model.basis.modes)
+    assert np.array_equal(moved.y, response.y) and moved.frequency_hz == response.frequency_hz
+    assert np.trace(moved.model.params.damping) > np.trace(response.model.params.damping)
+    assert len(rom_state(moved)) == 4 * 3
+    assert for_rom(moved) is moved and rom_model(moved.model) is moved.model
+    with pytest.raises(ValueError, match="matched"):
+        moved.model.with_damper_frequency(1.0)
+
+
+@pytest.mark.slow
+def test_the_rom_follows_the_slow_flow_where_a_branch_resonates() -> None:
+    """At 4 m/s the damper's 28 Hz branch resonates. A long run of the matched ROM started
+    on the slow flow's relative equilibrium stays on it: amplitude within 3 %, frequency to
+    1e-4, the same mode (the ROM on undamped coupled modes gave 2–5 times the amplitude)."""
+    from vivgym.lines.simulate import for_rom, rom_response, rom_state, slowflow_response
+
+    line = load_line("drake_300m_damper")
+    model = line_model(line, 4.0, 7, damping_ratio=4e-4, condensed=True)
+    response, state = slowflow_response(model)
+    assert state.steady and state.coherent
+    start = for_rom(response)
+    rom, _ = rom_response(start.model, rom_state(start))
+    assert rom.steady and rom.coherent
+    assert rom.dominant_mode == response.dominant_mode
+    assert rom.y_max_m == pytest.approx(response.y_max_m, rel=0.03)
+    assert rom.frequency_hz == pytest.approx(response.frequency_hz, rel=1e-4)
 
 
 def test_a_relative_equilibrium_sees_its_dampers_at_its_own_frequency() -> None:

@@ -97,12 +97,17 @@ class LineModel:
         Where a condensed model's dampers and the modes outside its band are evaluated, in
         the model's time unit (``None``: the wake's ``ω̄_s``; a relative equilibrium then
         moves it to its own frequency).
+    matched : bool
+        ``params`` is the ROM of a condensed model: the band with the dampers' condensed
+        term as a mass, spring and dashpot at ``damper_frequency``
+        (:func:`~vivgym.physics.multimode.condensation.matched_rom_parameters`).
 
     A model is *condensed* when its basis is the bare cable's sine band and its absorbers
     are left out of ``params``: its slow flow takes them as point impedances, the modes
     outside the band eliminated at the shedding frequency
-    (:mod:`vivgym.physics.multimode.condensation`); the ROM needs them in the basis
-    (:func:`line_model` with ``condensed=False``).
+    (:mod:`vivgym.physics.multimode.condensation`), and its ROM as the mass, spring and
+    dashpot that match them there (``matched``). With ``condensed=False``
+    (:func:`line_model`) the branches are in the basis of undamped coupled modes instead.
     """
 
     line: Line
@@ -113,6 +118,7 @@ class LineModel:
     damping_ratio: float
     absorbers: tuple[Absorber, ...]
     damper_frequency: float | None = None
+    matched: bool = False
 
     @property
     def condensed(self) -> bool:
@@ -156,7 +162,11 @@ class LineModel:
         return self.params.omega_s if self.damper_frequency is None else self.damper_frequency
 
     def with_damper_frequency(self, omega: float) -> LineModel:
-        """The same model with its condensed dampers evaluated at ``omega`` (model units)."""
+        """The same model with its condensed dampers evaluated at ``omega`` (model units);
+        not for a ``matched`` one, whose ``params`` carry them at one frequency."""
+        if self.matched:
+            raise ValueError("model: a matched ROM carries its dampers at one frequency; "
+                             "build it again with vivgym.lines.simulate.rom_model")
         return dataclasses.replace(self, damper_frequency=float(omega))
 
     def to_hz(self, omega: float) -> float:

@@ -26,7 +26,7 @@ from vivgym.lines.config import Line
 from vivgym.lines.model import LineModel, equivalent_damping_ratio, line_model
 from vivgym.lines.modes import tension_parameter
 from vivgym.lines.stress import bending_amplitude, poffenberger_swart
-from vivgym.physics.multimode.condensation import condensed_slow_flow
+from vivgym.physics.multimode.condensation import condensed_slow_flow, matched_rom_parameters
 from vivgym.physics.multimode.lawson import MultiModeLawson
 from vivgym.physics.multimode.slowflow import SlowFlowModel, slow_flow_model
 from vivgym.physics.multimode.steady import SteadyState, envelope, steady_state
@@ -168,7 +168,7 @@ def _at_response_frequency(model: LineModel, nu: float) -> LineModel:
     """A condensed ``model`` with its dampers at the response frequency ``ω̄_s + ν``, or
     ``model`` itself when they are within :data:`_FREQUENCY_TOL` of it already, or when it
     is not condensed."""
-    if not model.condensed:
+    if not model.condensed or model.matched:
         return model
     target = model.params.omega_s + nu
     if abs(target - model.damper_omega) <= _FREQUENCY_TOL * model.params.omega_s:
@@ -188,7 +188,7 @@ def line_slow_flow(model: LineModel) -> SlowFlowModel:
     (:func:`~vivgym.physics.multimode.condensation.condensed_slow_flow`); the impedance form
     when the dampers are in the basis (their branches are heavily damped and may resonate
     in the band); else the modal form."""
-    if model.condensed:
+    if model.condensed and not model.matched:
         return condensed_slow_flow(model.params, _model_omegas(model), model.basis.modes,
                                    s=tension_parameter(model.line), unit=model.unit,
                                    absorbers=model.absorbers, frequency=model.damper_omega)
@@ -246,32 +246,23 @@ def rom_response(model: LineModel, start: NDArray | None = None, *, decays: floa
 
 
 def rom_model(model: LineModel) -> LineModel:
-    """The model the ROM runs: ``model``, or for a condensed one the same line, wind and
-    damping ratio with the dampers in the basis (the ROM integrates their suspended
-    masses), on the line's modes nearest the sine band's (:attr:`LineModel.line_modes`;
-    the modes nearest the shedding frequency if two sines share one)."""
-    if not model.condensed:
+    """The model the ROM runs: ``model``, or for a condensed one its sine band with the
+    dampers' condensed term as the mass, spring and dashpot that match it at the model's
+    damper frequency (:attr:`LineModel.matched`; the response frequency after
+    :func:`slowflow_response`)."""
+    if not model.condensed or model.matched:
         return model
-    numbers = model.line_modes
-    return line_model(model.line, model.wind_speed, model.params.modes,
-                      damping_ratio=model.damping_ratio,
-                      numbers=numbers if len(set(numbers.tolist())) == len(numbers) else None)
+    params = matched_rom_parameters(model.params, model.basis.modes,
+                                    s=tension_parameter(model.line), unit=model.unit,
+                                    absorbers=model.absorbers, frequency=model.damper_omega)
+    return dataclasses.replace(model, params=params, matched=True)
 
 
 def for_rom(response: LineResponse) -> LineResponse:
-    """``response`` on the basis of :func:`rom_model`: a condensed state's cable and wake
-    fields projected on that basis (least squares on a grid of the span), so that
+    """``response`` on the model of :func:`rom_model` (the same basis), so that
     :func:`rom_state` can start the ROM from it."""
     model = rom_model(response.model)
-    if model is response.model:
-        return response
-    top = int(max(model.basis.modes[-1], response.model.basis.modes[-1]))
-    xi = np.linspace(0.0, 1.0, 32 * top + 1)
-    here = np.stack([y(xi) for y in response.model.basis.shapes], axis=-1)
-    there = np.stack([y(xi) for y in model.basis.shapes], axis=-1)
-    fields = here @ np.stack([response.y, response.b], axis=-1)
-    y, b = np.linalg.lstsq(there, fields, rcond=None)[0].T
-    return dataclasses.replace(response, model=model, y=y, b=b)
+    return response if model is response.model else dataclasses.replace(response, model=model)
 
 
 def rom_state(response: LineResponse) -> NDArray[np.float64]:

@@ -33,6 +33,14 @@ them at one frequency (``ω̄_s``, or where the last relative equilibrium left t
 first-order slope instead would give the flow a spurious growing mode
 (:func:`condensed_slow_flow`).
 
+The ROM takes the same term in the time domain (:func:`matched_rom_parameters`): on the
+band, the mass, spring and dashpot matrices whose impedance ``K − Ω²M + iΩC`` equals
+``Y_bᵀ S (I + R S)⁻¹ Y_b`` at ``Ω`` (:func:`matched_elements`), its stiff part a spring and
+its mass-like part a mass, so that both stay passive. A spring ``1/R`` to the clamp and the
+branches behind it would be the obvious time-domain chain, but ``R`` is negative
+(mass-like) wherever the modes below the band outweigh those above it (4–7 m/s on Drake),
+and a negative spring makes the clamp unstable.
+
 Tests (``tests/test_condensation.py``): ``G`` and ``R`` against the sum over 4·10⁵ modes,
 the condensed band against Woodbury's identity on the whole cable and against direct solves
 on thousands of sine modes, and a relative equilibrium against its own frequency.
@@ -56,7 +64,8 @@ from vivgym.physics.multimode.slowflow import (
 )
 
 __all__ = ["attachment_motion", "condensed_impedance", "condensed_slow_flow", "green_function",
-           "out_of_band_receptance", "point_impedances"]
+           "matched_elements", "matched_rom_parameters", "out_of_band_receptance",
+           "point_impedances"]
 
 
 def _wavenumbers(omega_sq: complex, s: float) -> tuple[complex, complex]:
@@ -181,6 +190,51 @@ def condensed_slow_flow(params: MultiModeParameters, near: NDArray, band: ArrayL
                                                    absorbers=absorbers))
     return dataclasses.replace(flow, linear=flow.linear - 1j * (flow.gain @ term),
                                form="condensed")
+
+
+def matched_elements(term: NDArray, omega: float
+                     ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """Real symmetric ``(M, K, C)``, ``M`` and ``K`` positive semi-definite, whose impedance
+    ``K − Ω²M + iΩC`` at ``Ω = omega`` equals the complex symmetric ``term``: the positive
+    part of ``Re term`` as a spring, its negative part as a mass (``/Ω²``), ``Im term/Ω`` as a
+    dashpot.
+
+    Raises
+    ------
+    ValueError
+        If ``Im term`` is not positive semi-definite (to 1e-10 of its largest entry): the
+        term would supply energy, and no dashpot can.
+    """
+    if not omega > 0.0:
+        raise ValueError(f"omega: must be > 0, got {omega!r}")
+    term = np.asarray(term, dtype=complex)
+    real = 0.5 * (term.real + term.real.T)
+    imag = 0.5 * (term.imag + term.imag.T)
+    scale = float(np.max(np.abs(term), initial=0.0))
+    if np.linalg.eigvalsh(imag).min(initial=0.0) < -1e-10 * scale:
+        raise ValueError("term: its imaginary part must be positive semi-definite (a "
+                         "passive, dissipating damper)")
+    values, vectors = np.linalg.eigh(real)
+    stiffness = (vectors * np.maximum(values, 0.0)) @ vectors.T
+    mass = (vectors * np.maximum(-values, 0.0)) @ vectors.T / omega**2
+    return mass, stiffness, imag / omega
+
+
+def matched_rom_parameters(params: MultiModeParameters, band: ArrayLike, *, s: float,
+                           unit: float, absorbers: Sequence[Absorber], frequency: float
+                           ) -> MultiModeParameters:
+    """The ROM of the bare band ``params`` with ``absorbers`` as :func:`matched_elements`
+    of their condensed term at ``frequency`` (module docstring; arguments as
+    :func:`condensed_slow_flow`): exact for the linear response at ``frequency``, the
+    dampers' change across the band left out, as in the slow flow. The wake, the lift and
+    the stretching stay the band's."""
+    _check_band(params, absorbers)
+    term = condensed_impedance(*_condensed_dampers(params, band, float(frequency), s=s,
+                                                   unit=unit, absorbers=absorbers))
+    mass, stiffness, damping = matched_elements(term, float(frequency))
+    return dataclasses.replace(params, mass=params.mass + mass,
+                               stiffness=params.stiffness + stiffness,
+                               damping=params.damping + damping)
 
 
 def attachment_motion(params: MultiModeParameters, band: ArrayLike, a: NDArray, *, s: float,
