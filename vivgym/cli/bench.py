@@ -114,8 +114,11 @@ def _run_multimode(args: argparse.Namespace) -> int:
     print(f"  {r['modes']}-mode ROM (Drake, 300 m, 3 m/s)      "
           f"{r['multimode_periods_per_s']:>14,.0f}   ratio {r['ratio']:.3f} "
           f"(target >= {r['target_ratio']:.3f})")
-    print(f"  {r['modes']}-mode ROM (same line, with damper)   "
+    print(f"  {r['modes']}-mode ROM, with damper (matched)     "
           f"{r['multimode_damper_periods_per_s']:>14,.0f}   ratio {r['ratio_damper']:.3f}")
+    print(f"  {r['modes']}-mode ROM, damper on coupled modes  "
+          f"{r['multimode_coupled_damper_periods_per_s']:>14,.0f}   "
+          f"ratio {r['ratio_coupled_damper']:.3f}")
     print(f"  {r['modes']}-mode slow flow at 5 m/s (target: a steady state in <= 10 ms):")
     for label, key in ((f"every single-frequency state by Newton ({r['slowflow_stable_states']} "
                         "stable)", "slowflow_states_s"),

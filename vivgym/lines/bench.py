@@ -8,6 +8,7 @@ from typing import Any
 import numpy as np
 
 from vivgym.bench import _best_of as _best
+from vivgym.physics.multimode.equations import MultiModeParameters
 from vivgym.physics.multimode.lawson import MultiModeLawson
 from vivgym.physics.rom import DEFAULT_STEPS_PER_PERIOD, LawsonBatch
 from vivgym.resources import CONFIG_ROOT
@@ -19,9 +20,12 @@ def bench_multimode(*, batch_size: int = 256, periods: float = 200.0, modes: int
                     repeats: int = 3) -> dict[str, Any]:
     """Shedding periods per second of (a) today's single-mode Lawson ROM (paper Fig. 8, one
     absorber pair, batch float64) and (b) the ``modes``-mode ROM of Drake at 300 m and 3 m/s
-    without damper (exact zeros skipped) and with its Stockbridge damper (dense), batch
-    float64, and (c) wall times of the ``modes``-mode slow flow's steady states at 5 m/s
-    (power-law damping ratio fixed at its converged value): every stable single-frequency
+    without damper (exact zeros skipped) and with its Stockbridge damper, batch float64:
+    matched on the sine band (:func:`~vivgym.lines.simulate.rom_model`, what ``line
+    simulate --backend rom`` runs; dense matrices, the sine basis's wake sum) and with its
+    branches on undamped coupled modes (dense, the wake tensor too), and (c) wall times of
+    the ``modes``-mode slow flow's steady states at 5 m/s (power-law damping ratio fixed at
+    its converged value): every stable single-frequency
     state by Newton from each mode's free wake
     (:func:`~vivgym.physics.multimode.steady.single_mode_states`), the state at 5.05 m/s by
     Newton from the one at 5 m/s (a sweep's step), and the state reached from the seed of
@@ -30,7 +34,7 @@ def bench_multimode(*, batch_size: int = 256, periods: float = 200.0, modes: int
     from vivgym.config import load_parameter_set
     from vivgym.lines.config import load_line
     from vivgym.lines.model import line_model
-    from vivgym.lines.simulate import line_slow_flow, slowflow_response
+    from vivgym.lines.simulate import line_slow_flow, rom_model, slowflow_response
     from vivgym.physics.basis import modal_basis
     from vivgym.physics.multimode.steady import single_mode_states
     from vivgym.physics.rom import rom_parameters
@@ -45,9 +49,14 @@ def bench_multimode(*, batch_size: int = 256, periods: float = 200.0, modes: int
     steps = int(periods * DEFAULT_STEPS_PER_PERIOD)
     one.advance(x1, 10)
     t_one = _best(lambda: one.advance(x1, steps), repeats)
-    t_many, t_damper = (_time_multimode(name, modes, batch_size, steps, repeats)
-                        for name in ("drake_300m", "drake_300m_damper"))
-    line = load_line(CONFIG_ROOT / "lines" / "drake_300m.yaml")
+    bare, damped = (load_line(CONFIG_ROOT / "lines" / f"{name}.yaml")
+                    for name in ("drake_300m", "drake_300m_damper"))
+    t_many, t_damper, t_coupled = (
+        _time_multimode(model.params, batch_size, steps, repeats) for model in (
+            line_model(bare, 3.0, modes, damping_ratio=2.5e-4),
+            rom_model(line_model(damped, 3.0, modes, damping_ratio=2.5e-4, condensed=True)),
+            line_model(damped, 3.0, modes, damping_ratio=2.5e-4)))
+    line = bare
     steady_model = line_model(line, 5.0, modes, damping_ratio=6.7e-4)
     _, state = slowflow_response(steady_model)
     t_steady = _best(lambda: slowflow_response(steady_model), repeats)
@@ -62,24 +71,23 @@ def bench_multimode(*, batch_size: int = 256, periods: float = 200.0, modes: int
     rate_one = batch_size * periods / t_one
     rate_many = batch_size * periods / t_many
     rate_damper = batch_size * periods / t_damper
+    rate_coupled = batch_size * periods / t_coupled
     return {"batch_size": batch_size, "modes": modes,
             "single_mode_periods_per_s": rate_one, "multimode_periods_per_s": rate_many,
             "ratio": rate_many / rate_one, "target_ratio": 1.0 / modes,
             "multimode_damper_periods_per_s": rate_damper,
             "ratio_damper": rate_damper / rate_one,
+            "multimode_coupled_damper_periods_per_s": rate_coupled,
+            "ratio_coupled_damper": rate_coupled / rate_one,
             "slowflow_steady_s": t_steady, "slowflow_follow_s": t_follow,
             "slowflow_states_s": t_states, "slowflow_stable_states": stable}
 
 
-def _time_multimode(name: str, modes: int, batch_size: int, steps: int, repeats: int
+def _time_multimode(p: MultiModeParameters, batch_size: int, steps: int, repeats: int
                     ) -> float:
-    """Best wall time of ``steps`` Lawson steps of the ``modes``-mode ROM of the line
-    ``configs/lines/<name>.yaml`` at 3 m/s (``batch_size`` copies, wake seeded at 1e-3)."""
-    from vivgym.lines.config import load_line
-    from vivgym.lines.model import line_model
-
-    line = load_line(CONFIG_ROOT / "lines" / f"{name}.yaml")
-    p = line_model(line, 3.0, modes, damping_ratio=2.5e-4).params
+    """Best wall time of ``steps`` Lawson steps of the ROM ``p`` (``batch_size`` copies, wake
+    seeded at 1e-3)."""
+    modes = p.modes
     many = MultiModeLawson(np.repeat(p.vector[None], batch_size, axis=0), modes,
                            p.n_absorbers, DEFAULT_STEPS_PER_PERIOD)
     xm = np.zeros((batch_size, many.dimension))

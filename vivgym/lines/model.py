@@ -21,9 +21,10 @@ cycle, ``1 − ε²/16`` slower, sheds at the Strouhal frequency
     μ̄ = ζ ω̄_n,   G = ε/C_L0²,   A_c = C_L0 A/2,   ω̄_s = Ω_s T₀,
 
 and the dampers' branches as its absorbers (:func:`vivgym.lines.dampers.model_absorbers`):
-in the basis of exact coupled modes (the ROM), or (``condensed``, the slow flow of a line
-with dampers) as point impedances on the bare cable's sine band with the modes outside it
-eliminated at the shedding frequency (:mod:`vivgym.physics.multimode.condensation`).
+in the basis of exact coupled modes, or (``condensed``, what a line with dampers runs) as
+point impedances on the bare cable's sine band with the modes outside it eliminated at the
+response frequency (:mod:`vivgym.physics.multimode.condensation`; the ROM takes them there
+as a matched mass, spring and dashpot, :func:`vivgym.lines.simulate.rom_model`).
 ``λ = EA D²/EI`` replaces the paper's ``λ = 1 − 2s²r²/L²`` (which assumes a homogeneous
 rod, ``EA r² = EI``). Time is then rescaled to the lock-in mode, ``τ' = ω̄_n τ``, so that every
 frequency of the band is near 1 (:meth:`MultiModeParameters.in_time_unit`).
