@@ -26,7 +26,7 @@ from vivgym.lines.simulate import (
     slowflow_response,
 )
 from vivgym.physics.multimode.lawson import MultiModeLawson
-from vivgym.physics.multimode.slowflow import slow_flow_model
+from vivgym.physics.multimode.slowflow import rhs_scratch, slow_flow_model
 from vivgym.physics.multimode.steady import (
     _flow,
     relative_equilibrium,
@@ -69,7 +69,7 @@ def test_relative_equilibrium_solves_the_flow(drake) -> None:
     root, nu, ok, stable = relative_equilibrium(flow, np.concatenate([state.a, state.b]))
     assert ok and stable
     f = np.empty_like(root)
-    _flow(root, flow.arrays(), f)
+    _flow(root, flow.arrays(), f, rhs_scratch(len(root) // 2, flow.arrays()[10]))
     assert np.max(np.abs(f - 1j * nu * root)) <= 1e-10 * np.max(np.abs(root))
 
 

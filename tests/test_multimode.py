@@ -30,7 +30,7 @@ from vivgym.physics.multimode.sine_wake import (
     sine_wake_sum,
     sine_wake_tables,
 )
-from vivgym.physics.multimode.slowflow import slow_flow_model, slow_rhs
+from vivgym.physics.multimode.slowflow import rhs_scratch, slow_flow_model, slow_rhs
 from vivgym.physics.multimode.steady import _residual, _residual_jacobian
 from vivgym.resources import CONFIG_ROOT
 
@@ -76,7 +76,8 @@ def test_one_mode_is_the_single_mode_slow_flow(name):
             z[2:] = [0.5 * co.q0, 0.0]
         ref = sf.rotating_rhs(z, co)
         da, db = np.empty(1, complex), np.empty(1, complex)
-        slow_rhs(np.array([z[0] + 1j * z[1]]), np.array([z[2] + 1j * z[3]]), *args, da, db)
+        slow_rhs(np.array([z[0] + 1j * z[1]]), np.array([z[2] + 1j * z[3]]), *args, da, db,
+                 *rhs_scratch(1, args[10]))
         got = np.array([da[0].real, da[0].imag, db[0].real, db[0].imag])
         if not co.wake:
             got[2:] = 0.0
@@ -288,7 +289,7 @@ def test_slow_flow_wake_series_is_the_tensor_sum():
     out = []
     for f in (flow, tensor):
         da, db = np.empty(7, dtype=complex), np.empty(7, dtype=complex)
-        slow_rhs(z[:7], z[7:], *f.arrays(), da, db)
+        slow_rhs(z[:7], z[7:], *f.arrays(), da, db, *rhs_scratch(7, f.arrays()[10]))
         out.append(np.concatenate([da, db]))
     assert np.max(np.abs(out[0] - out[1])) <= 1e-13 * np.max(np.abs(out[1]))
     assert np.max(np.abs(out[1][7:])) > 0.1

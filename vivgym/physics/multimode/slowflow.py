@@ -142,7 +142,10 @@ class SlowFlowModel:
                 np.ascontiguousarray(self.lift), np.ascontiguousarray(self.gain),
                 np.ascontiguousarray(self.stretch), np.ascontiguousarray(self.relative),
                 self.cubic_gain * 1.0,
-                np.array([self.wake_gain, self.cl0_sq, self.wake_phase, self.half_lambda]),
+                np.array([self.wake_gain, self.cl0_sq, self.wake_phase, self.half_lambda,
+                          float(_is_diagonal(self.linear)),
+                          float(all(_is_diagonal(m) for m in (self.lift, self.gain,
+                                                              self.stretch, self.feedback)))]),
                 *self._sparse_wake(), np.ascontiguousarray(self.feedback), *self._series())
 
     def _series(self) -> tuple[tuple, float]:
@@ -288,12 +291,19 @@ def slow_flow_model(params: MultiModeParameters, near: NDArray[np.float64],
         feedback=feedback, wake=params.wake, form=form, sine_numbers=sine)
 
 
+def _is_diagonal(matrix: NDArray) -> bool:
+    """Every off-diagonal entry of a square ``matrix`` is an exact zero (the bare band's
+    matrices: :func:`slow_rhs` then skips them)."""
+    return not np.any(matrix[~np.eye(matrix.shape[0], dtype=bool)])
+
+
 @numba.njit(cache=True, inline="always")
-def _stretching(a: NDArray, stretch: NDArray) -> tuple[NDArray, complex, float]:
-    """``sa = ŜA``, ``quad = AᵀŜA`` and ``herm = A^HŜA`` (real: ``Ŝ`` is symmetric)."""
+def _stretching(a: NDArray, stretch: NDArray, sa: NDArray) -> tuple[complex, float]:
+    """``sa = ŜA`` into ``sa``; returns ``quad = AᵀŜA`` and ``herm = A^HŜA`` (real: ``Ŝ`` is
+    symmetric)."""
     K = a.shape[0]
-    sa = np.zeros(K, dtype=np.complex128)
     for i in range(K):
+        sa[i] = 0.0
         for j in range(K):
             sa[i] += stretch[i, j] * a[j]
     quad = 0j
@@ -301,22 +311,42 @@ def _stretching(a: NDArray, stretch: NDArray) -> tuple[NDArray, complex, float]:
     for i in range(K):
         quad += a[i] * sa[i]
         herm += (np.conj(a[i]) * sa[i]).real
-    return sa, quad, herm
+    return quad, herm
+
+
+@numba.njit(cache=True)
+def rhs_scratch(K: int, series: tuple) -> tuple[NDArray, NDArray]:
+    """Scratch of :func:`slow_rhs` for ``K`` modes and the cosine-series tables ``series``:
+    five complex rows of ``K`` and the series' work column."""
+    return (np.empty((5, K), dtype=np.complex128),
+            np.empty((max(series[4][0], 1), 1), dtype=np.complex128))
 
 
 @numba.njit(cache=True)
 def slow_rhs(a: NDArray, b: NDArray, linear: NDArray, lift: NDArray, gain: NDArray,
              stretch: NDArray, relative: NDArray, cubic_gain: NDArray, scalars: NDArray,
              wake_index: NDArray, wake_value: NDArray, feedback: NDArray, series: tuple,
-             series_scale: float, da: NDArray, db: NDArray) -> None:
+             series_scale: float, da: NDArray, db: NDArray, scratch: NDArray,
+             work: NDArray) -> None:
     """``(A', B')`` of the slow flow into ``da``, ``db`` (complex, (K,)):
     ``A' = −ΛA − iLB + iΓN(A)``, ``B' = g(C_L0² B − T(B, B, B̄)) + iwB + Φ A``
-    (:class:`SlowFlowModel`; ``scalars = (g, C_L0², w, λ/2)``, the wake tensor ``T`` as
-    the sparse entries of :meth:`SlowFlowModel.arrays`, plus ``series_scale`` times the
-    cosine series of ``series`` on a sine basis)."""
+    (:class:`SlowFlowModel`; ``scalars = (g, C_L0², w, λ/2, ·, ·)``, the last two flags
+    that ``Λ``, and ``L``, ``Γ``, ``Ŝ``, ``Φ``, are diagonal, so that their zeros are skipped;
+    the wake tensor ``T`` as the sparse entries of :meth:`SlowFlowModel.arrays`, plus
+    ``series_scale`` times the cosine series of ``series`` on a sine basis; ``scratch`` and
+    ``work`` from :func:`rhs_scratch`, so that nothing is allocated)."""
     K = a.shape[0]
-    sa, quad, herm = _stretching(a, stretch)
-    force = np.empty(K, dtype=np.complex128)
+    sa, force, sat, conj_b = scratch[0], scratch[1], scratch[2], scratch[3]
+    diagonal = scalars[5] != 0.0
+    if diagonal:
+        quad = 0j
+        herm = 0.0
+        for i in range(K):
+            sa[i] = stretch[i, i] * a[i]
+            quad += a[i] * sa[i]
+            herm += (np.conj(a[i]) * sa[i]).real
+    else:
+        quad, herm = _stretching(a, stretch, sa)
     for j in range(K):
         force[j] = scalars[3] * (quad * np.conj(sa[j]) + 2.0 * herm * sa[j])
     for p in range(relative.shape[0]):
@@ -326,28 +356,43 @@ def slow_rhs(a: NDArray, b: NDArray, linear: NDArray, lift: NDArray, gain: NDArr
         cubic = cubic_gain[p] * (r.real * r.real + r.imag * r.imag) * r
         for j in range(K):
             force[j] += relative[p, j] * cubic
-    for j in range(K):
+    for j in range(K):  # the dense sum's arithmetic, less its exact zeros
         acc = 0j
-        for k in range(K):
-            acc += -linear[j, k] * a[k] - 1j * lift[j, k] * b[k] + 1j * gain[j, k] * force[k]
+        if diagonal and scalars[4] != 0.0:
+            acc += -linear[j, j] * a[j] - 1j * lift[j, j] * b[j] + 1j * gain[j, j] * force[j]
+        elif diagonal:
+            for k in range(K):
+                if k == j:
+                    acc += (-linear[j, k] * a[k] - 1j * lift[j, k] * b[k]
+                            + 1j * gain[j, k] * force[k])
+                else:
+                    acc += -linear[j, k] * a[k]
+        else:
+            for k in range(K):
+                acc += (-linear[j, k] * a[k] - 1j * lift[j, k] * b[k]
+                        + 1j * gain[j, k] * force[k])
         da[j] = acc
     g, cl0_sq, phase = scalars[0], scalars[1], scalars[2]
-    sat = np.zeros(K, dtype=np.complex128)
+    for i in range(K):
+        sat[i] = 0.0
     for e in range(wake_value.shape[0]):
         i, j, k, m = wake_index[e, 0], wake_index[e, 1], wake_index[e, 2], wake_index[e, 3]
         sat[i] += wake_value[e] * b[j] * b[k] * np.conj(b[m])
     if series[4][0] > 0:
-        u = b.reshape((K, 1))
-        v = np.conj(b).reshape((K, 1))
-        summed = np.empty((K, 1), dtype=np.complex128)
-        work = np.empty((series[4][0], 1), dtype=np.complex128)
-        series_contraction(u, 0, v, 0, summed, 0, 1, series, work, 1, K)
+        for i in range(K):
+            conj_b[i] = np.conj(b[i])
+        summed = scratch[4:5].T  # (K, 1)
+        series_contraction(b.reshape((K, 1)), 0, conj_b.reshape((K, 1)), 0, summed, 0, 1,
+                           series, work, 1, K)
         for i in range(K):
             sat[i] += series_scale * summed[i, 0]
     for i in range(K):
         acc = g * (cl0_sq * b[i] - sat[i]) + 1j * phase * b[i]
-        for k in range(K):
-            acc += feedback[i, k] * a[k]
+        if diagonal:
+            acc += feedback[i, i] * a[i]
+        else:
+            for k in range(K):
+                acc += feedback[i, k] * a[k]
         db[i] = acc
 
 
@@ -373,7 +418,8 @@ def slow_jacobian(a: NDArray, b: NDArray, linear: NDArray, lift: NDArray, gain: 
             p[i, j] = 0.0
             q[i, j] = 0.0
     half_lambda = scalars[3]
-    sa, quad, herm = _stretching(a, stretch)
+    sa = np.empty(K, dtype=np.complex128)
+    quad, herm = _stretching(a, stretch, sa)
     dn = np.empty((K, K), dtype=np.complex128)  # ∂N/∂A
     dnc = np.empty((K, K), dtype=np.complex128)  # ∂N/∂Ā
     for j in range(K):

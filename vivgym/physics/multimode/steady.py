@@ -23,7 +23,12 @@ import numba
 import numpy as np
 from numpy.typing import NDArray
 
-from vivgym.physics.multimode.slowflow import SlowFlowModel, slow_jacobian, slow_rhs
+from vivgym.physics.multimode.slowflow import (
+    SlowFlowModel,
+    rhs_scratch,
+    slow_jacobian,
+    slow_rhs,
+)
 
 __all__ = ["SteadyState", "envelope", "relative_equilibrium", "settle", "single_mode_states",
            "steady_state"]
@@ -40,14 +45,12 @@ _E = np.array([71 / 57600, 0, -71 / 16695, 71 / 1920, -17253 / 339200, 22 / 525,
 
 
 @numba.njit(cache=True)
-def _flow(z: NDArray, args: tuple, out: NDArray) -> None:
+def _flow(z: NDArray, args: tuple, out: NDArray, scratch: tuple) -> None:
+    """``out = f(z)`` (:func:`slow_rhs`; ``scratch`` from :func:`rhs_scratch`)."""
     K = z.shape[0] // 2
-    da = np.empty(K, dtype=np.complex128)
-    db = np.empty(K, dtype=np.complex128)
     slow_rhs(z[:K], z[K:], args[0], args[1], args[2], args[3], args[4], args[5], args[6],
-             args[7], args[8], args[9], args[10], args[11], da, db)
-    out[:K] = da
-    out[K:] = db
+             args[7], args[8], args[9], args[10], args[11], out[:K], out[K:], scratch[0],
+             scratch[1])
 
 
 @numba.njit(cache=True)
@@ -58,8 +61,9 @@ def _integrate(z: NDArray, args: tuple, duration: float, h: float, rtol: float,
     d = z.shape[0]
     k = np.empty((7, d), dtype=np.complex128)
     stage = np.empty(d, dtype=np.complex128)
+    scratch = rhs_scratch(d // 2, args[10])
     t = 0.0
-    _flow(z, args, k[0])
+    _flow(z, args, k[0], scratch)
     while t < duration:
         h = min(h, duration - t)
         for s in range(1, 7):
@@ -68,7 +72,7 @@ def _integrate(z: NDArray, args: tuple, duration: float, h: float, rtol: float,
                 for r in range(s):
                     acc += h * _A[s, r] * k[r, i]
                 stage[i] = acc
-            _flow(stage, args, k[s])
+            _flow(stage, args, k[s], scratch)
         err = 0.0
         for i in range(d):
             e = 0j
@@ -93,7 +97,7 @@ def _residual(u: NDArray, args: tuple, pivot: int, out: NDArray) -> None:
     d = (u.shape[0] - 1) // 2
     z = u[:d] + 1j * u[d:2 * d]
     f = np.empty(d, dtype=np.complex128)
-    _flow(z, args, f)
+    _flow(z, args, f, rhs_scratch(d // 2, args[10]))
     nu = u[2 * d]
     for i in range(d):
         r = f[i] - 1j * nu * z[i]
@@ -209,7 +213,7 @@ def envelope(shape: NDArray, a: NDArray, coherent: bool) -> float:
 def _rate(z: NDArray, args: tuple) -> float:
     """The cable's mean rotation rate ``Im(A^H A')/|A|²`` (``ν`` of a relative equilibrium)."""
     f = np.empty_like(z)
-    _flow(z, args, f)
+    _flow(z, args, f, rhs_scratch(len(z) // 2, args[10]))
     return float(np.vdot(z[:len(z) // 2], f[:len(z) // 2]).imag
                  / max(np.vdot(z[:len(z) // 2], z[:len(z) // 2]).real, 1e-300))
 
