@@ -228,15 +228,15 @@ def relative_equilibrium(model: SlowFlowModel, z: NDArray, nu: float | None = No
     in the Euclidean norm) counts as not stable without its eigenvalues being computed: for
     callers that want only a stable root near ``z``.
     """
-    root, nu, ok, stable, _ = _equilibrium(model, z, nu, iterations, within)
+    root, nu, ok, stable, _ = _equilibrium(model, z, nu, iterations, within, direction=False)
     return root, nu, ok, stable
 
 
 def _equilibrium(model: SlowFlowModel, z: NDArray, nu: float | None, iterations: int,
-                 within: float | None = None
+                 within: float | None = None, *, direction: bool = True
                  ) -> tuple[NDArray, float, bool, bool, NDArray | None]:
-    """:func:`relative_equilibrium`, and the most unstable direction (complex ``2K``) of an
-    unstable root."""
+    """:func:`relative_equilibrium`, and (``direction``) the most unstable direction
+    (complex ``2K``) of an unstable root: the eigenvectors are computed only then."""
     args = model.arrays()
     z = np.asarray(z, dtype=np.complex128)
     d = len(z)
@@ -254,14 +254,19 @@ def _equilibrium(model: SlowFlowModel, z: NDArray, nu: float | None, iterations:
     if within is not None and not (np.linalg.norm(np.abs(root) - np.abs(z))
                                    < within * np.linalg.norm(z)):
         return root, float(u[-1]), True, False, None
-    ev, vectors = np.linalg.eig(jac[:2 * d, :2 * d])
+    ev = np.linalg.eigvals(jac[:2 * d, :2 * d])
     keep = np.ones(len(ev), dtype=bool)
     keep[int(np.argmin(np.abs(ev)))] = False  # the phase mode
     worst = int(np.argmax(np.where(keep, ev.real, -np.inf)))
     stable = bool(ev[worst].real < 1e-9 * max(1.0, float(np.max(np.abs(ev)))))
+    if stable or not direction:
+        return root, float(u[-1]), True, stable, None
+    ev, vectors = np.linalg.eig(jac[:2 * d, :2 * d])
+    keep = np.ones(len(ev), dtype=bool)
+    keep[int(np.argmin(np.abs(ev)))] = False
+    worst = int(np.argmax(np.where(keep, ev.real, -np.inf)))
     v = vectors[:, worst].real  # a real direction of (Re z, Im z) in the unstable space
-    direction = v[:d] + 1j * v[d:]
-    return root, float(u[-1]), True, stable, direction
+    return root, float(u[-1]), True, stable, v[:d] + 1j * v[d:]
 
 
 SETTLE_RTOL = 1e-5
