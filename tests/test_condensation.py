@@ -149,11 +149,11 @@ def test_a_resonating_damper_moves_its_clamp_as_the_reflected_wave() -> None:
 
 
 def test_matched_elements_are_passive_and_exact_at_their_frequency() -> None:
-    """The ROM's mass, spring and dashpot matrices of the damper at 4 m/s (the dampers'
-    term mass-like in some directions, stiff in others): their impedance at ``Ω`` is the
-    condensed term to 1e-12, ``M`` and ``K`` are positive semi-definite, and the ROM's
-    receptance at ``Ω`` is the band's block of the damped cable's, by Woodbury's identity on
-    the whole cable (as the slow flow's)."""
+    """The ROM's mass, spring and dashpot matrices of the damper at 4 m/s: their impedance
+    at ``Ω`` is the condensed term to 1e-12, ``M`` and ``K`` are positive semi-definite, and
+    the ROM's receptance at ``Ω`` is the band's block of the damped cable's, by Woodbury's
+    identity on the whole cable (as the slow flow's). The damper's one attachment point
+    makes ``Re T`` of rank one: mass-like at 4 m/s, stiff at 1.25 m/s."""
     from vivgym.physics.multimode.condensation import matched_elements, matched_rom_parameters
 
     s, big, d, xi, S, band, z_band, z_model = _drake_at_4()
@@ -164,7 +164,7 @@ def test_matched_elements_are_passive_and_exact_at_their_frequency() -> None:
     for matrix in (mass, stiffness, damping):
         assert np.allclose(matrix, matrix.T, rtol=0, atol=1e-14 * np.max(np.abs(term)))
         assert np.linalg.eigvalsh(matrix).min() >= -1e-12 * np.max(np.abs(matrix))
-    assert np.any(mass != 0) and np.any(stiffness != 0)  # both kinds occur here
+    assert np.max(np.abs(stiffness)) < 1e-12 * np.max(np.abs(mass)) * big**2  # a mass
     with pytest.raises(ValueError, match="term"):
         matched_elements(np.conj(term), big)  # an active "damper"
     # the ROM's parameters, in the model's time unit, against Woodbury
@@ -181,6 +181,14 @@ def test_matched_elements_are_passive_and_exact_at_their_frequency() -> None:
     woodbury = inv - inv @ y.T @ np.diag(S) @ np.linalg.solve(np.eye(len(S)) + g @ np.diag(S),
                                                                y) @ inv
     assert np.max(np.abs(received - woodbury)) < 1e-10 * np.max(np.abs(woodbury))
+    # at 1.25 m/s (the 9 Hz branch) the term is stiff: a spring, no mass
+    slow = line_model(line, 1.25, 7, damping_ratio=3e-4, condensed=True)
+    bare = slow.params
+    stiff = matched_rom_parameters(bare, slow.basis.modes, s=s, unit=slow.unit,
+                                   absorbers=slow.absorbers, frequency=bare.omega_s)
+    added = stiff.stiffness - bare.stiffness
+    assert np.trace(added) > 1e-3 * np.trace(bare.stiffness) / 7
+    assert np.max(np.abs(stiff.mass - bare.mass)) < 1e-12 * np.max(np.abs(added))
 
 
 def test_the_rom_of_a_condensed_state_runs_on_the_same_band() -> None:

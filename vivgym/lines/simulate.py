@@ -27,6 +27,7 @@ from vivgym.lines.model import LineModel, equivalent_damping_ratio, line_model
 from vivgym.lines.modes import tension_parameter
 from vivgym.lines.stress import bending_amplitude, poffenberger_swart
 from vivgym.physics.multimode.condensation import condensed_slow_flow, matched_rom_parameters
+from vivgym.physics.multimode.equations import MultiModeParameters
 from vivgym.physics.multimode.lawson import MultiModeLawson
 from vivgym.physics.multimode.slowflow import SlowFlowModel, slow_flow_model
 from vivgym.physics.multimode.steady import SteadyState, envelope, steady_state
@@ -220,7 +221,7 @@ def rom_response(model: LineModel, start: NDArray | None = None, *, decays: floa
     else:
         x0[:] = start
     batch = MultiModeLawson(p.vector, K, n, steps_per_period)
-    decay = float(np.min(np.diag(p.damping) / np.diag(p.mass))) * 0.5
+    decay = _slowest_decay(p)
     periods = decays / decay / (2.0 * math.pi / p.omega_s)
     per_window = round(window * steps_per_period)
     total = max(int(periods * steps_per_period) - 2 * per_window, 0)
@@ -243,6 +244,21 @@ def rom_response(model: LineModel, start: NDArray | None = None, *, decays: floa
     return LineResponse(model=model, y=amplitudes, b=wake,
                         frequency_hz=model.to_hz(omegas[main]), steady=steady,
                         coherent=coherent, y_max_m=y_max * model.line.diameter), x[0]
+
+
+def _slowest_decay(p: MultiModeParameters) -> float:
+    """The band's slowest modal decay rate: ``min D_jj/(2M_jj)``, or with coupled matrices
+    and no suspended masses (a matched ROM, whose dashpot couples the modes) the smallest
+    ``−Re λ`` of the cable's ``M ÿ + D ẏ + K y = 0``."""
+    diagonal = not (np.any(p.mass - np.diag(np.diag(p.mass)))
+                    or np.any(p.damping - np.diag(np.diag(p.damping))))
+    if diagonal or p.n_absorbers:
+        return float(np.min(np.diag(p.damping) / np.diag(p.mass))) * 0.5
+    K = p.modes
+    inv_mass = np.linalg.inv(p.mass)
+    state = np.block([[np.zeros((K, K)), np.eye(K)],
+                      [-inv_mass @ p.stiffness, -inv_mass @ p.damping]])
+    return float(np.min(-np.linalg.eigvals(state).real))
 
 
 def rom_model(model: LineModel) -> LineModel:
