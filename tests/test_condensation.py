@@ -254,3 +254,49 @@ def test_a_relative_equilibrium_sees_its_dampers_at_its_own_frequency() -> None:
     bare = slow_flow_model(model.params, _model_omegas(model), form="impedance").linear
     at_response, at_wake = flow.linear - bare, line_slow_flow(model).linear - bare
     assert np.max(np.abs(at_wake - at_response)) > 0.1 * np.max(np.abs(at_response))
+
+
+def test_each_mode_can_see_the_dampers_at_its_own_frequency() -> None:
+    """``condensed_slow_flow`` with one frequency per mode: equal ones give the one-frequency
+    flow exactly, and column ``j`` of the dampers' term is the one-frequency term's column
+    ``j`` at ``ω_j``."""
+    from vivgym.lines.simulate import _model_omegas
+    from vivgym.physics.multimode.condensation import condensed_slow_flow
+
+    line = load_line("drake_300m_damper")
+    model = line_model(line, 4.0, 5, damping_ratio=4e-4, condensed=True)
+    args = (model.params, _model_omegas(model), model.basis.modes)
+    kw = dict(s=tension_parameter(line), unit=model.unit, absorbers=model.absorbers)
+    w = model.params.omega_s
+    one = condensed_slow_flow(*args, **kw, frequency=w).linear
+    assert np.array_equal(condensed_slow_flow(*args, **kw, frequency=np.full(5, w)).linear, one)
+    omegas = w * (1 + np.array([-8e-3, -4e-3, 0.0, 4e-3, 8e-3]))
+    mixed = condensed_slow_flow(*args, **kw, frequency=omegas).linear
+    for j, omega in enumerate(omegas):
+        column = condensed_slow_flow(*args, **kw, frequency=omega).linear[:, j]
+        assert np.allclose(mixed[:, j], column, rtol=0, atol=1e-14 * np.max(np.abs(one)))
+    assert np.max(np.abs(mixed - one)) > 1e-3 * np.max(np.abs(one))
+    with pytest.raises(ValueError, match="one frequency per band mode"):
+        model.with_damper_frequency(np.ones(4))
+
+
+def test_a_multi_frequency_state_sees_the_dampers_at_its_modes_frequencies() -> None:
+    """At 5 m/s the damped span settles from rest on a state whose modes turn at their own
+    rates, about one mode spacing below ``ω̄_s``. ``slowflow_response`` re-evaluates each
+    mode's column of the dampers' term at its mode's measured frequency until they agree
+    to 1e-4 of ``ω̄_s``: the strong modes of the final state turn where their columns are."""
+    from vivgym.lines.simulate import _RATE_TOL, settled_response
+    from vivgym.physics.multimode.steady import phase_rates
+
+    line = load_line("drake_300m_damper")
+    response, state = settled_response(line, 5.0, 7)
+    assert state.steady and not state.coherent
+    model = response.model
+    at = np.asarray(model.damper_frequency) - model.params.omega_s
+    assert at.shape == (7,) and np.all(at < -0.5 * np.ptp(np.diag(line_slow_flow(model)
+                                                                   .linear).imag) / 6)
+    flow = line_slow_flow(model)
+    rates, _ = phase_rates(flow, np.concatenate([state.a, state.b]),
+                           2.0 / flow.slowest_decay_rate)
+    strong = np.abs(state.a) >= 0.1 * np.max(np.abs(state.a))
+    assert np.max(np.abs(rates[:7] - at)[strong]) <= 2 * _RATE_TOL * model.params.omega_s

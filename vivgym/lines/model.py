@@ -94,10 +94,11 @@ class LineModel:
         Modal self-damping ratio ``ζ`` used.
     absorbers : tuple of Absorber
         The dampers' branches in model form (time unit ``T₀``).
-    damper_frequency : float or None
+    damper_frequency : float, tuple of float, or None
         Where a condensed model's dampers and the modes outside its band are evaluated, in
         the model's time unit (``None``: the wake's ``ω̄_s``; a relative equilibrium then
-        moves it to its own frequency).
+        moves it to its own frequency), or one frequency per band mode (a multi-frequency
+        state: column ``j`` of the dampers' term at the frequency mode ``j`` vibrates at).
     matched : bool
         ``params`` is the ROM of a condensed model: the band with the dampers' condensed
         term as a mass, spring and dashpot at ``damper_frequency``
@@ -118,7 +119,7 @@ class LineModel:
     time_unit: float
     damping_ratio: float
     absorbers: tuple[Absorber, ...]
-    damper_frequency: float | None = None
+    damper_frequency: float | tuple[float, ...] | None = None
     matched: bool = False
 
     @property
@@ -157,18 +158,29 @@ class LineModel:
                                    damping_ratio=float(zeta))
 
     @property
-    def damper_omega(self) -> float:
-        """``damper_frequency``, else the wake's ``ω̄_s`` (the slow flow's expansion
-        frequency)."""
-        return self.params.omega_s if self.damper_frequency is None else self.damper_frequency
+    def damper_omega(self) -> float | NDArray[np.float64]:
+        """``damper_frequency`` (an array for one per mode), else the wake's ``ω̄_s`` (the
+        slow flow's expansion frequency)."""
+        if self.damper_frequency is None:
+            return self.params.omega_s
+        if isinstance(self.damper_frequency, tuple):
+            return np.array(self.damper_frequency)
+        return self.damper_frequency
 
-    def with_damper_frequency(self, omega: float) -> LineModel:
-        """The same model with its condensed dampers evaluated at ``omega`` (model units);
-        not for a ``matched`` one, whose ``params`` carry them at one frequency."""
+    def with_damper_frequency(self, omega: float | NDArray) -> LineModel:
+        """The same model with its condensed dampers evaluated at ``omega`` (model units), or
+        for each band mode at its entry of ``omega`` (shape ``(K,)``); not for a
+        ``matched`` one, whose ``params`` carry them at one frequency."""
         if self.matched:
             raise ValueError("model: a matched ROM carries its dampers at one frequency; "
                              "build it again with vivgym.lines.simulate.rom_model")
-        return dataclasses.replace(self, damper_frequency=float(omega))
+        if np.ndim(omega) == 0:
+            return dataclasses.replace(self, damper_frequency=float(omega))
+        omega = np.asarray(omega, dtype=float)
+        if omega.shape != (self.params.modes,):
+            raise ValueError(f"omega: one frequency per band mode ({self.params.modes}), got "
+                             f"shape {omega.shape}")
+        return dataclasses.replace(self, damper_frequency=tuple(omega.tolist()))
 
     def to_hz(self, omega: float) -> float:
         """A frequency of the model's time unit in Hz."""

@@ -30,7 +30,7 @@ from vivgym.physics.multimode.condensation import condensed_slow_flow, matched_r
 from vivgym.physics.multimode.equations import MultiModeParameters
 from vivgym.physics.multimode.lawson import MultiModeLawson
 from vivgym.physics.multimode.slowflow import SlowFlowModel, slow_flow_model
-from vivgym.physics.multimode.steady import SteadyState, envelope, steady_state
+from vivgym.physics.multimode.steady import SteadyState, envelope, phase_rates, steady_state
 
 __all__ = ["BACKENDS", "LineResponse", "first_damping_ratio", "for_rom", "rom_model",
            "rom_response", "rom_state",
@@ -122,8 +122,10 @@ def slowflow_response(model: LineModel, start: NDArray | None = None, *, follow:
     coordinates, complex ``2K``; default :data:`SEED`), or (``follow``) the relative
     equilibrium Newton reaches from ``start`` if it is stable; at most ``decays`` decay
     times of the band are integrated, with the model changed by ``retune`` on the way
-    (:func:`~vivgym.physics.multimode.steady.steady_state`). The response belongs to the
-    last model."""
+    (:func:`~vivgym.physics.multimode.steady.steady_state`). A condensed model's dampers are
+    then re-evaluated at the steady state's frequency, or at each mode's for a
+    multi-frequency state, and it settles again until they agree. The response belongs to
+    the last model."""
     flow = line_slow_flow(model)
     z0 = np.concatenate(_seed(model)) if start is None else np.asarray(start, dtype=complex)
     slowest = flow.slowest_decay_rate
@@ -139,9 +141,15 @@ def slowflow_response(model: LineModel, start: NDArray | None = None, *, follow:
     state = steady_state(flow, z0, follow=follow and start is not None,
                          max_time=decays / slowest, retune=tuning)
     for _ in range(_FREQUENCY_ITERATIONS):  # a condensed model's dampers at the frequency
-        if not (state.steady and state.coherent):  # of its relative equilibrium
+        if not state.steady:  # of its relative equilibrium, or of each mode
             break
-        new = _at_response_frequency(current["model"], state.nu)
+        if state.coherent:
+            new = _at_response_frequency(current["model"], state.nu)
+        else:
+            flow = current["flow"]
+            rates, _ = phase_rates(flow, np.concatenate([state.a, state.b]),
+                                   _RATE_WINDOW / flow.slowest_decay_rate)
+            new = _at_mode_frequencies(current["model"], rates[:flow.modes], np.abs(state.a))
         if new is current["model"]:
             break
         current["model"], current["flow"] = new, line_slow_flow(new)
@@ -165,14 +173,40 @@ _FREQUENCY_ITERATIONS = 8
 frequency."""
 
 
+_RATE_TOL = 1e-4
+"""The same for a multi-frequency state's modes, whose phase rates are means over a window
+of :data:`_RATE_WINDOW` decay times (1–4 % of Drake's mode spacing at 1–7 m/s)."""
+_RATE_WINDOW = 2.0
+"""Decay times of the band over which a multi-frequency state's phase rates are measured."""
+
+
 def _at_response_frequency(model: LineModel, nu: float) -> LineModel:
     """A condensed ``model`` with its dampers at the response frequency ``ω̄_s + ν``, or
     ``model`` itself when they are within :data:`_FREQUENCY_TOL` of it already, or when it
     is not condensed."""
+    return _at(model, model.params.omega_s + nu, _FREQUENCY_TOL)
+
+
+def _at_mode_frequencies(model: LineModel, rates: NDArray, amplitudes: NDArray) -> LineModel:
+    """A condensed ``model`` with each mode's column of the dampers' term at that mode's
+    frequency ``ω̄_s + ν_j`` (``rates``: the ``ν_j`` of a multi-frequency state), or
+    ``model`` itself when every one is within :data:`_RATE_TOL` of it already, or when it is
+    not condensed. A mode below a tenth of the largest ``amplitudes`` has no frequency of
+    its own (its phase slips between what its neighbours force): it takes the largest
+    mode's, and it is left out of the test."""
+    rates = np.asarray(rates, dtype=float)
+    strong = amplitudes >= 0.1 * np.max(amplitudes)
+    rates = np.where(strong, rates, rates[int(np.argmax(amplitudes))])
+    return _at(model, model.params.omega_s + rates, _RATE_TOL, strong)
+
+
+def _at(model: LineModel, target: float | NDArray, tol: float,
+        tested: NDArray | None = None) -> LineModel:
     if not model.condensed or model.matched:
         return model
-    target = model.params.omega_s + nu
-    if abs(target - model.damper_omega) <= _FREQUENCY_TOL * model.params.omega_s:
+    miss = np.abs(target - model.damper_omega)
+    if np.max(miss if tested is None else np.where(tested, miss, 0.0)) <= (
+            tol * model.params.omega_s):
         return model
     return model.with_damper_frequency(target)
 
@@ -261,24 +295,34 @@ def _slowest_decay(p: MultiModeParameters) -> float:
     return float(np.min(-np.linalg.eigvals(state).real))
 
 
-def rom_model(model: LineModel) -> LineModel:
+def rom_model(model: LineModel, frequency: float | None = None) -> LineModel:
     """The model the ROM runs: ``model``, or for a condensed one its sine band with the
-    dampers' condensed term as the mass, spring and dashpot that match it at the model's
-    damper frequency (:attr:`LineModel.matched`; the response frequency after
-    :func:`slowflow_response`)."""
+    dampers' condensed term as the mass, spring and dashpot that match it at ``frequency``
+    (model units; default the model's damper frequency, the response frequency after
+    :func:`slowflow_response`; needed when that is one per mode, :attr:`LineModel.matched`)."""
     if not model.condensed or model.matched:
         return model
+    at = model.damper_omega if frequency is None else float(frequency)
+    if np.ndim(at) != 0:
+        raise ValueError("frequency: the model's dampers are at one frequency per mode; "
+                         "give the one the ROM matches them at")
     params = matched_rom_parameters(model.params, model.basis.modes,
                                     s=tension_parameter(model.line), unit=model.unit,
-                                    absorbers=model.absorbers, frequency=model.damper_omega)
-    return dataclasses.replace(model, params=params, matched=True)
+                                    absorbers=model.absorbers, frequency=float(at))
+    return dataclasses.replace(model, params=params, damper_frequency=float(at),
+                               matched=True)
 
 
 def for_rom(response: LineResponse) -> LineResponse:
     """``response`` on the model of :func:`rom_model` (the same basis), so that
-    :func:`rom_state` can start the ROM from it."""
-    model = rom_model(response.model)
-    return response if model is response.model else dataclasses.replace(response, model=model)
+    :func:`rom_state` can start the ROM from it; a multi-frequency state's dampers are
+    matched at its largest mode's frequency."""
+    model = response.model
+    at = model.damper_omega
+    if np.ndim(at) != 0:
+        at = float(at[int(np.argmax(np.abs(response.y)))])
+    rom = rom_model(model, float(at))
+    return response if rom is model else dataclasses.replace(response, model=rom)
 
 
 def rom_state(response: LineResponse) -> NDArray[np.float64]:
@@ -420,5 +464,5 @@ def simulate_line(line: Line, wind_speed: float | None = None, modes: int = 7,
         raise ValueError(f"backend: must be one of {', '.join(BACKENDS)}, got {backend!r}")
     response, _ = settled_response(line, wind_speed, modes)
     if backend == "rom":
-        response, _ = rom_response(rom_model(response.model))
+        response, _ = rom_response(for_rom(response).model)
     return response.summary()

@@ -28,10 +28,11 @@ The condensed form is exact for the linear response at the frequency where ``S``
 are evaluated, of the whole conductor with its dampers. ``R`` changes on the scale of the
 band's spacing (through the modes just outside it), so a relative equilibrium at
 ``ω̄_s + ν`` is iterated until they are taken at its own frequency
-(:func:`vivgym.lines.simulate.slowflow_response`). The modes of a multi-frequency state see
-them at one frequency (``ω̄_s``, or where the last relative equilibrium left them): a
-first-order slope instead would give the flow a spurious growing mode
-(:func:`condensed_slow_flow`).
+(:func:`vivgym.lines.simulate.slowflow_response`). In a multi-frequency state each mode's
+amplitude turns at its own rate, and column ``j`` of the term, the one that multiplies
+mode ``j``'s amplitude, is taken at mode ``j``'s frequency (``frequency`` one per mode; the
+rates measured over a window and iterated the same way). A first-order slope instead would
+give the flow a spurious growing mode (:func:`condensed_slow_flow`).
 
 The ROM takes the same term in the time domain (:func:`matched_rom_parameters`): on the
 band, the mass, spring and dashpot matrices whose impedance ``K − Ω²M + iΩC`` equals
@@ -171,8 +172,10 @@ def condensed_slow_flow(params: MultiModeParameters, near: NDArray, band: ArrayL
     absorbers : sequence of Absorber
         Linear absorbers (``γ_p = 0``): their in-span and suspended masses, springs and
         dashpots make ``S_p``.
-    frequency : float, optional
-        Where ``S`` and ``R`` are evaluated (default the expansion frequency ``ω̄_s``).
+    frequency : float or array_like of shape (K,), optional
+        Where ``S`` and ``R`` are evaluated (default the expansion frequency ``ω̄_s``); one
+        per band mode for a multi-frequency state, column ``j`` of the term then at
+        ``frequency[j]`` (mode ``j``'s amplitude vibrates there).
 
     Notes
     -----
@@ -185,9 +188,13 @@ def condensed_slow_flow(params: MultiModeParameters, near: NDArray, band: ArrayL
     is not linear over one spacing.
     """
     flow = slow_flow_model(_check_band(params, absorbers), near, form="impedance")
-    at = flow.expansion if frequency is None else float(frequency)
-    term = condensed_impedance(*_condensed_dampers(params, band, at, s=s, unit=unit,
-                                                   absorbers=absorbers))
+    at = np.broadcast_to(flow.expansion if frequency is None else
+                         np.asarray(frequency, dtype=float), (params.modes,))
+    term = np.empty((params.modes, params.modes), dtype=complex)
+    for omega in np.unique(at):
+        columns = at == omega
+        term[:, columns] = condensed_impedance(*_condensed_dampers(
+            params, band, float(omega), s=s, unit=unit, absorbers=absorbers))[:, columns]
     return dataclasses.replace(flow, linear=flow.linear - 1j * (flow.gain @ term),
                                form="condensed")
 

@@ -30,8 +30,8 @@ from vivgym.physics.multimode.slowflow import (
     slow_rhs,
 )
 
-__all__ = ["SteadyState", "envelope", "relative_equilibrium", "settle", "single_mode_states",
-           "steady_state"]
+__all__ = ["SteadyState", "envelope", "phase_rates", "relative_equilibrium", "settle",
+           "single_mode_states", "steady_state"]
 
 _A = np.array([[0, 0, 0, 0, 0, 0],
                [1 / 5, 0, 0, 0, 0, 0],
@@ -283,6 +283,25 @@ def settle(model: SlowFlowModel, z: NDArray, duration: float, h: float | None = 
     h = 0.1 / model.omega_s if h is None else h
     peak = np.zeros(len(z)) if peak is None else peak
     return _integrate(z, model.arrays(), float(duration), h, float(rtol), peak)
+
+
+def phase_rates(model: SlowFlowModel, z: NDArray, duration: float, *, samples: int = 400
+                ) -> tuple[NDArray[np.float64], NDArray]:
+    """The mean phase rate of each entry of ``z = (A, B)`` over ``duration`` of the flow from
+    ``z`` (its phase unwrapped at ``samples`` points; for a multi-frequency state, each
+    amplitude's dominant frequency relative to ``ω̄_s``), and the state at the end."""
+    if not duration > 0.0:
+        raise ValueError(f"duration: must be > 0, got {duration!r}")
+    z = np.array(z, dtype=np.complex128)
+    step = duration / samples
+    phases = np.empty((samples + 1, len(z)))
+    phases[0] = np.angle(z)
+    h = None
+    for i in range(samples):
+        z, h = settle(model, z, step, h)
+        phases[i + 1] = np.angle(z)
+    turned = np.unwrap(phases, axis=0)
+    return (turned[-1] - turned[0]) / duration, z
 
 
 def steady_state(model: SlowFlowModel, z0: NDArray, *, follow: bool = False,
