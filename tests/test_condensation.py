@@ -278,6 +278,8 @@ def test_each_mode_can_see_the_dampers_at_its_own_frequency() -> None:
     assert np.max(np.abs(mixed - one)) > 1e-3 * np.max(np.abs(one))
     with pytest.raises(ValueError, match="one frequency per band mode"):
         model.with_damper_frequency(np.ones(4))
+    with pytest.raises(ValueError, match="frequency: must be finite"):
+        condensed_slow_flow(*args, **kw, frequency=np.r_[omegas[:4], np.nan])
 
 
 def test_a_multi_frequency_state_sees_the_dampers_at_its_modes_frequencies() -> None:

@@ -145,6 +145,8 @@ def slowflow_response(model: LineModel, start: NDArray | None = None, *, follow:
             break
         if state.coherent:
             new = _at_response_frequency(current["model"], state.nu)
+        elif not current["model"].condensed or current["model"].matched:
+            break
         else:
             flow = current["flow"]
             rates, _ = phase_rates(flow, np.concatenate([state.a, state.b]),

@@ -190,6 +190,8 @@ def condensed_slow_flow(params: MultiModeParameters, near: NDArray, band: ArrayL
     flow = slow_flow_model(_check_band(params, absorbers), near, form="impedance")
     at = np.broadcast_to(flow.expansion if frequency is None else
                          np.asarray(frequency, dtype=float), (params.modes,))
+    if not np.all(np.isfinite(at) & (at > 0.0)):
+        raise ValueError(f"frequency: must be finite and > 0, got {frequency!r}")
     term = np.empty((params.modes, params.modes), dtype=complex)
     for omega in np.unique(at):
         columns = at == omega
