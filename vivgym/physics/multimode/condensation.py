@@ -195,8 +195,8 @@ def condensed_slow_flow(params: MultiModeParameters, near: NDArray, band: ArrayL
     term = np.empty((params.modes, params.modes), dtype=complex)
     for omega in np.unique(at):
         columns = at == omega
-        term[:, columns] = condensed_impedance(*_condensed_dampers(
-            params, band, float(omega), s=s, unit=unit, absorbers=absorbers))[:, columns]
+        term[:, columns] = _dampers_term(params, band, float(omega), s=s, unit=unit,
+                                         absorbers=absorbers)[:, columns]
     return dataclasses.replace(flow, linear=flow.linear - 1j * (flow.gain @ term),
                                form="condensed")
 
@@ -238,8 +238,7 @@ def matched_rom_parameters(params: MultiModeParameters, band: ArrayLike, *, s: f
     dampers' change across the band left out, as in the slow flow. The wake, the lift and
     the stretching stay the band's."""
     _check_band(params, absorbers)
-    term = condensed_impedance(*_condensed_dampers(params, band, float(frequency), s=s,
-                                                   unit=unit, absorbers=absorbers))
+    term = _dampers_term(params, band, float(frequency), s=s, unit=unit, absorbers=absorbers)
     mass, stiffness, damping = matched_elements(term, float(frequency))
     return dataclasses.replace(params, mass=params.mass + mass,
                                stiffness=params.stiffness + stiffness,
@@ -275,6 +274,13 @@ def _check_band(params: MultiModeParameters, absorbers: Sequence[Absorber]
         raise ValueError("params: the condensed form needs the sine band (unit overlap) "
                          "and a uniform damping")
     return params
+
+
+def _dampers_term(params: MultiModeParameters, band: ArrayLike, big: float, *, s: float,
+                  unit: float, absorbers: Sequence[Absorber]) -> NDArray[np.complex128]:
+    """The dampers' term ``Y_bᵀ S (I + R S)⁻¹ Y_b`` at ``Ω = big``, in the model's units."""
+    return condensed_impedance(*_condensed_dampers(params, band, big, s=s, unit=unit,
+                                                   absorbers=absorbers))
 
 
 def _condensed_dampers(params: MultiModeParameters, band: ArrayLike, big: float, *,

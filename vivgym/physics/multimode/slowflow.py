@@ -298,11 +298,15 @@ def _is_diagonal(matrix: NDArray) -> bool:
 
 
 @numba.njit(cache=True, inline="always")
-def _stretching(a: NDArray, stretch: NDArray, sa: NDArray) -> tuple[complex, float]:
+def _stretching(a: NDArray, stretch: NDArray, sa: NDArray, diagonal: bool = False
+                ) -> tuple[complex, float]:
     """``sa = ŜA`` into ``sa``; returns ``quad = AᵀŜA`` and ``herm = A^HŜA`` (real: ``Ŝ`` is
-    symmetric)."""
+    symmetric); ``diagonal``: ``Ŝ``'s off-diagonal zeros skipped."""
     K = a.shape[0]
     for i in range(K):
+        if diagonal:
+            sa[i] = stretch[i, i] * a[i]
+            continue
         sa[i] = 0.0
         for j in range(K):
             sa[i] += stretch[i, j] * a[j]
@@ -338,15 +342,7 @@ def slow_rhs(a: NDArray, b: NDArray, linear: NDArray, lift: NDArray, gain: NDArr
     K = a.shape[0]
     sa, force, sat, conj_b = scratch[0], scratch[1], scratch[2], scratch[3]
     diagonal = scalars[5] != 0.0
-    if diagonal:
-        quad = 0j
-        herm = 0.0
-        for i in range(K):
-            sa[i] = stretch[i, i] * a[i]
-            quad += a[i] * sa[i]
-            herm += (np.conj(a[i]) * sa[i]).real
-    else:
-        quad, herm = _stretching(a, stretch, sa)
+    quad, herm = _stretching(a, stretch, sa, diagonal)
     for j in range(K):
         force[j] = scalars[3] * (quad * np.conj(sa[j]) + 2.0 * herm * sa[j])
     for p in range(relative.shape[0]):
