@@ -256,6 +256,23 @@ def test_a_relative_equilibrium_sees_its_dampers_at_its_own_frequency() -> None:
     assert np.max(np.abs(at_wake - at_response)) > 0.1 * np.max(np.abs(at_response))
 
 
+def test_an_unconverged_damper_frequency_is_reported(monkeypatch: pytest.MonkeyPatch
+                                                      ) -> None:
+    """At 4 m/s the response moves about a mode spacing from where the dampers start: one
+    pass does not bring them to its frequency, and ``slowflow_response`` says so rather
+    than returning the state as if it had."""
+    from vivgym.lines import simulate
+
+    model = line_model(load_line("drake_300m_damper"), 4.0, 7, damping_ratio=4e-4,
+                       condensed=True)
+    monkeypatch.setattr(simulate, "_FREQUENCY_ITERATIONS", 1)
+    with pytest.warns(RuntimeWarning, match="did not converge in 1 pass at 4.0 m/s"):
+        response, state = simulate.slowflow_response(model)
+    assert state.steady
+    omega = response.model.params.omega_s + state.nu
+    assert abs(response.model.damper_frequency / omega - 1) > simulate._FREQUENCY_TOL
+
+
 def test_each_mode_can_see_the_dampers_at_its_own_frequency() -> None:
     """``condensed_slow_flow`` with one frequency per mode: equal ones give the one-frequency
     flow exactly, and column ``j`` of the dampers' term is the one-frequency term's column

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import warnings
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
@@ -124,8 +125,9 @@ def slowflow_response(model: LineModel, start: NDArray | None = None, *, follow:
     times of the band are integrated, with the model changed by ``retune`` on the way
     (:func:`~vivgym.physics.multimode.steady.steady_state`). A condensed model's dampers are
     then re-evaluated at the steady state's frequency, or at each mode's for a
-    multi-frequency state, and it settles again until they agree. The response belongs to
-    the last model."""
+    multi-frequency state, and it settles again until they agree (at most
+    :data:`_FREQUENCY_ITERATIONS` passes; a ``RuntimeWarning`` says when they run out). The
+    response belongs to the last model."""
     flow = line_slow_flow(model)
     z0 = np.concatenate(_seed(model)) if start is None else np.asarray(start, dtype=complex)
     slowest = flow.slowest_decay_rate
@@ -140,8 +142,8 @@ def slowflow_response(model: LineModel, start: NDArray | None = None, *, follow:
     tuning = None if retune is None else flow_retune
     state = steady_state(flow, z0, follow=follow and start is not None,
                          max_time=decays / slowest, retune=tuning)
-    for _ in range(_FREQUENCY_ITERATIONS):  # a condensed model's dampers at the frequency
-        if not state.steady:  # of its relative equilibrium, or of each mode
+    for passes in range(_FREQUENCY_ITERATIONS + 1):  # a condensed model's dampers at the
+        if not state.steady:  # frequency of its relative equilibrium, or of each mode
             break
         if state.coherent:
             new = _at_response_frequency(current["model"], state.nu)
@@ -153,6 +155,13 @@ def slowflow_response(model: LineModel, start: NDArray | None = None, *, follow:
                                    _RATE_WINDOW / flow.slowest_decay_rate)
             new = _at_mode_frequencies(current["model"], rates[:flow.modes], np.abs(state.a))
         if new is current["model"]:
+            break
+        if passes == _FREQUENCY_ITERATIONS:
+            warnings.warn(f"the dampers' frequency did not converge in {passes} "
+                          f"pass{'es' if passes != 1 else ''} at "
+                          f"{current['model'].wind_speed} m/s: the response is the last "
+                          "pass's, its dampers evaluated at the previous state's frequency",
+                          RuntimeWarning, stacklevel=2)
             break
         current["model"], current["flow"] = new, line_slow_flow(new)
         state = steady_state(current["flow"], np.concatenate([state.a, state.b]), follow=True,
