@@ -21,11 +21,15 @@ for every trajectory of the batch it is read once per entry instead of once per 
 the sine basis of a bare span the saturation is not summed over the tensor at all but over the
 cosine series of ``Q²`` (:mod:`vivgym.physics.multimode.sine_wake`: 2K² + K(K+1) products
 instead of the tensor's 310 nonzero entries for seven modes). Batches come in chunks of 16 or 64
-columns so that LLVM vectorises the loops over them.
+columns so that LLVM vectorises the loops over them; the chunks run in threads, each a compiled
+loop over the steps that releases the GIL (one combination of sizes compiles in about 45 s on
+2 cores, against about 3 minutes inside a parallel ``prange``).
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numba
@@ -124,74 +128,79 @@ def propagator_rows(e: NDArray, velocity: bool = False
     return padded[:, entries.ravel()], np.arange(entries.size).reshape(entries.shape), rows
 
 
-@numba.njit(cache=True, inline="always")
-def _sparse_chunk(e: tuple, c: int) -> tuple:
-    """Chunk ``c`` of sparse propagator rows (:func:`propagator_rows`, full and velocity)."""
+def _chunk_propagators(e: tuple, c: int) -> tuple | NDArray:
+    """Chunk ``c`` of the propagators: sparse rows (:func:`propagator_rows`, full and
+    velocity) or the dense ``E``."""
+    if len(e) == 1:
+        return e[0][c]
     return (e[0][c], e[1], e[2], e[3][c], e[4], e[5])
 
 
-@numba.njit(cache=True, inline="always")
-def _dense_chunk(e: tuple, c: int) -> NDArray:
-    """Chunk ``c`` of dense propagators."""
-    return e[0][c]
-
-
 def _make_kernel(width: int, K: int, n: int, sparse: bool, wake_form: int):
-    """The parallel chunk loop for ``width`` columns, ``K`` modes and ``n`` absorbers, with
-    ``E`` as sparse rows or dense and the wake saturation in ``wake_form`` (:data:`SINE` …).
-    All are closure constants (constant loop bounds; the branches on ``sparse``, ``shared``
-    and ``sine`` are pruned before typing) and the kernel calls module functions only, so
-    that numba caches each combination on disk."""
+    """The loop over steps of one chunk of ``width`` columns, ``K`` modes and ``n``
+    absorbers, with ``E`` as sparse rows or dense and the wake saturation in ``wake_form``
+    (:data:`SINE` …). All are closure constants (constant loop bounds; the branches on
+    ``sparse``, ``shared`` and ``sine`` are pruned before typing), plain numbers, so that
+    numba caches each combination on disk under a stable key. It releases the GIL: the
+    chunks run in threads (:func:`_each_chunk`), not in a ``prange`` whose parallel passes
+    over the inlined step took minutes to compile."""
     d = 4 * K + 2 * n
     rows = work_size(K)
     shared = wake_form == SHARED
     sine = wake_form == SINE
 
-    @numba.njit(cache=True, parallel=True, fastmath=_FAST)
-    def kernel(x: NDArray, p: NDArray, e: tuple, h: NDArray, pattern: tuple, wake: object,
-               n_steps: int, stride: int, records: NDArray) -> None:
-        for c in numba.prange(x.shape[0]):
-            w = np.empty((8, d, width), dtype=x.dtype)
-            work = np.empty((rows, width), dtype=x.dtype)
-            xc = x[c].copy()
-            if sparse:  # noqa: SIM108 (a statement: numba prunes the other branch untyped)
-                ec = _sparse_chunk(e, c)
-            else:
-                ec = _dense_chunk(e, c)
-            dims = (K, n, pattern, work, wake)
-            k = 0
-            countdown = stride
-            for _ in range(n_steps):
-                if sparse:
-                    if sine:
-                        lawson_step(xc, p[c], ec, h[c], w, width, d, _cubic_sine, dims,
-                                    _sparse_propagate, _sparse_propagate_velocity)
-                    elif shared:
-                        lawson_step(xc, p[c], ec, h[c], w, width, d, _cubic_shared_wake, dims,
-                                    _sparse_propagate, _sparse_propagate_velocity)
-                    else:
-                        lawson_step(xc, p[c], ec, h[c], w, width, d, _cubic, dims,
-                                    _sparse_propagate, _sparse_propagate_velocity)
-                elif sine:
-                    lawson_step(xc, p[c], ec, h[c], w, width, d, _cubic_sine, dims, _matvec,
-                                _velocity_matvec)
+    @numba.njit(cache=True, nogil=True, fastmath=_FAST)
+    def advance_chunk(xc: NDArray, pc: NDArray, ec: object, hc: NDArray, pattern: tuple,
+                      wake: object, n_steps: int, stride: int, records: NDArray) -> None:
+        w = np.empty((8, d, width), dtype=xc.dtype)
+        work = np.empty((rows, width), dtype=xc.dtype)
+        dims = (K, n, pattern, work, wake)
+        k = 0
+        countdown = stride
+        for _ in range(n_steps):
+            if sparse:
+                if sine:
+                    lawson_step(xc, pc, ec, hc, w, width, d, _cubic_sine, dims,
+                                _sparse_propagate, _sparse_propagate_velocity)
                 elif shared:
-                    lawson_step(xc, p[c], ec, h[c], w, width, d, _cubic_shared_wake, dims,
-                                _matvec, _velocity_matvec)
+                    lawson_step(xc, pc, ec, hc, w, width, d, _cubic_shared_wake, dims,
+                                _sparse_propagate, _sparse_propagate_velocity)
                 else:
-                    lawson_step(xc, p[c], ec, h[c], w, width, d, _cubic, dims, _matvec,
-                                _velocity_matvec)
-                countdown -= 1
-                if countdown == 0:
-                    records[c, k] = xc
-                    k += 1
-                    countdown = stride
-            x[c] = xc
+                    lawson_step(xc, pc, ec, hc, w, width, d, _cubic, dims,
+                                _sparse_propagate, _sparse_propagate_velocity)
+            elif sine:
+                lawson_step(xc, pc, ec, hc, w, width, d, _cubic_sine, dims, _matvec,
+                            _velocity_matvec)
+            elif shared:
+                lawson_step(xc, pc, ec, hc, w, width, d, _cubic_shared_wake, dims,
+                            _matvec, _velocity_matvec)
+            else:
+                lawson_step(xc, pc, ec, hc, w, width, d, _cubic, dims, _matvec,
+                            _velocity_matvec)
+            countdown -= 1
+            if countdown == 0:
+                records[k] = xc
+                k += 1
+                countdown = stride
 
-    return kernel
+    return advance_chunk
 
 
 _KERNELS: dict[tuple[int, int, int, bool, int], object] = {}
+
+
+def _each_chunk(task: Callable[[int], None], count: int) -> None:
+    """``task(c)`` for the ``count`` chunks, in up to ``numba.get_num_threads()`` threads
+    (compiled tasks release the GIL); the threads end with the call, so a process may fork
+    afterwards."""
+    threads = min(count, numba.get_num_threads())
+    if threads <= 1:
+        for c in range(count):
+            task(c)
+        return
+    with ThreadPoolExecutor(threads) as pool:
+        for _ in pool.map(task, range(count)):
+            pass
 
 
 def _chunk_width(batch: int) -> int:
@@ -303,8 +312,13 @@ class MultiModeLawson:
         xc = _chunk(x, self._width)
         n_rec = n_steps // stride if stride > 0 else 0
         records = np.empty((xc.shape[0], n_rec, *xc.shape[1:]))
-        _KERNELS[key](xc, self._p, self._e, self._h, self._pattern, self._wake, int(n_steps),
-                      int(stride), records)
+        advance_chunk = _KERNELS[key]
+
+        def run(c: int) -> None:
+            advance_chunk(xc[c], self._p[c], _chunk_propagators(self._e, c), self._h[c],
+                          self._pattern, self._wake, int(n_steps), int(stride), records[c])
+
+        _each_chunk(run, xc.shape[0])
         x_end = _unchunk(xc, self.batch_size)
         if n_rec:
             r = np.moveaxis(records, -1, 1)
