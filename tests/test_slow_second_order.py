@@ -39,8 +39,8 @@ def _free_wake(eps: float, form: str) -> SlowFlowCoefficients:
 @pytest.mark.parametrize("form", ["steady", "limit_cycle", "free"])
 def test_free_wake_limit_cycle_frequency_is_the_second_order_van_der_pol_one(form: str
                                                                              ) -> None:
-    """F̄ = 0: the slow flow's limit cycle turns at ω̄_s (1 − ε²/16); a direct integration of
-    q̈ − ω̄_s G (C_L0² − 4 r q²) q̇ + ω̄_s² q = 0 agrees to its next term 17ε⁴/3072."""
+    """F̄ = 0: the slow flow's limit cycle turns at ω̄_s (1 − ε²/16) in every wake form, and
+    at ω̄_s in the first-order flow."""
     eps = 0.1
     co = _free_wake(eps, form)
     q_free = co.C_L0 / np.sqrt(co.wake_ratio)
@@ -48,17 +48,25 @@ def test_free_wake_limit_cycle_frequency_is_the_second_order_van_der_pol_one(for
     assert slow - 1.0 == pytest.approx(-eps ** 2 / 16, rel=1e-12)
     assert slow_flow_frequency(np.array([0.0, 0.0, 0.5 * q_free, 0.0]), co.first_order) \
         == co.omega_s
+
+
+def test_van_der_pol_limit_cycle_frequency_by_direct_integration() -> None:
+    """A direct integration of q̈ − ω̄_s G (C_L0² − 4 r q²) q̇ + ω̄_s² q = 0 (the wake of
+    :func:`_free_wake`) turns at ω̄_s (1 − ε²/16) to its next term 17ε⁴/3072."""
+    eps = 0.1
+    co = _free_wake(eps, "steady")
     ws, G, c2, r = co.omega_s, co.G, co.C_L0 ** 2, co.wake_ratio
     period = 2 * np.pi / ws
+    # from the limit cycle's amplitude; 30/ε periods are ~190 times its relaxation time
     sol = solve_ivp(lambda _t, x: [x[1], ws * G * (c2 - 4 * r * x[0] ** 2) * x[1] - ws ** 2 * x[0]],
-                    (0, 300 * period / eps), [q_free, 0.0], method="DOP853", rtol=1e-11,
-                    atol=1e-14, dense_output=True)
+                    (0, (30 / eps + 100) * period), [np.sqrt(c2 / r), 0.0], method="DOP853",
+                    rtol=1e-11, atol=1e-14, dense_output=True)
     t = np.linspace(sol.t[-1] - 100 * period, sol.t[-1], 200_001)
     q = sol.sol(t)[0]
     i = np.flatnonzero((q[:-1] < 0) & (q[1:] >= 0))
     crossings = t[i] - q[i] * (t[i + 1] - t[i]) / (q[i + 1] - q[i])
     direct = 2 * np.pi / np.mean(np.diff(crossings)) / ws
-    assert direct - slow == pytest.approx(17 * eps ** 4 / 3072, rel=0.05)
+    assert direct - (1.0 - eps ** 2 / 16) == pytest.approx(17 * eps ** 4 / 3072, rel=0.05)
 
 
 def _fig_sets(name: str):
