@@ -295,6 +295,40 @@ def test_slow_flow_wake_series_is_the_tensor_sum():
     assert np.max(np.abs(out[1][7:])) > 0.1
 
 
+def test_chunks_in_threads_are_each_column_alone() -> None:
+    """33 trajectories of the bare Drake band make three chunks of 16 columns, the last
+    padded, run in threads: each column ends, and is recorded, exactly as in a batch of its
+    own chunk's rows or of the padded chunk's two, and as with one thread; the caller's
+    start is left as it was."""
+    import numba
+
+    params = line_model(load_line(CONFIG_ROOT / "lines" / "drake_300m.yaml"), 3.0, 7,
+                        damping_ratio=2.5e-4).params
+    K, n = params.modes, params.n_absorbers
+    vectors = np.stack([params.in_time_unit(1.0 + 1e-3 * k).vector for k in range(33)])
+    rng = np.random.default_rng(11)
+    x0 = np.zeros((33, mm.state_size(K, n)))
+    x0[:, 2 * K:4 * K:2] = 0.1 * rng.normal(size=(33, K))
+    start = x0.copy()
+    batch = MultiModeLawson(vectors, K, n)
+    assert batch._width == 16 and batch.wake_form == SINE
+    end, records = batch.advance(x0, 40, stride=8)
+    assert np.array_equal(x0, start) and records.shape == (33, 5, x0.shape[1])
+    assert np.max(np.abs(end - x0)) > 1e-3  # it moved
+    for lo, hi in ((16, 32), (31, 33)):
+        alone, alone_records = MultiModeLawson(vectors[lo:hi], K, n).advance(x0[lo:hi], 40,
+                                                                              stride=8)
+        assert np.array_equal(alone, end[lo:hi])
+        assert np.array_equal(alone_records, records[lo:hi])
+    threads = numba.get_num_threads()
+    try:
+        numba.set_num_threads(1)
+        serial, serial_records = batch.advance(x0, 40, stride=8)
+    finally:
+        numba.set_num_threads(threads)
+    assert np.array_equal(serial, end) and np.array_equal(serial_records, records)
+
+
 @pytest.mark.parametrize("shared_wake", [True, False])
 @pytest.mark.parametrize("name", ["drake_300m", "drake_300m_damper"])
 def test_sparse_kernel_is_the_dense_lawson_step(name, shared_wake):

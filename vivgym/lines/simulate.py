@@ -160,7 +160,7 @@ def slowflow_response(model: LineModel, start: NDArray | None = None, *, follow:
             warnings.warn(f"the dampers' frequency did not converge in {passes} "
                           f"pass{'es' if passes != 1 else ''} at "
                           f"{current['model'].wind_speed} m/s: the response is the last "
-                          "pass's, its dampers evaluated at the previous state's frequency",
+                          "pass's, its dampers at the frequencies of the state before it",
                           RuntimeWarning, stacklevel=2)
             break
         current["model"], current["flow"] = new, line_slow_flow(new)

@@ -144,6 +144,8 @@ def _make_kernel(width: int, K: int, n: int, sparse: bool, wake_form: int):
     numba caches each combination on disk under a stable key. It releases the GIL: the
     chunks run in threads (:func:`_each_chunk`), not in a ``prange`` whose parallel passes
     over the inlined step took minutes to compile."""
+    # plain numbers in the closure: numba's cache key pickles them (np.int64 would differ)
+    width, K, n, sparse, wake_form = int(width), int(K), int(n), bool(sparse), int(wake_form)
     d = 4 * K + 2 * n
     rows = work_size(K)
     shared = wake_form == SHARED
@@ -191,8 +193,9 @@ _KERNELS: dict[tuple[int, int, int, bool, int], object] = {}
 
 def _each_chunk(task: Callable[[int], None], count: int) -> None:
     """``task(c)`` for the ``count`` chunks, in up to ``numba.get_num_threads()`` threads
-    (compiled tasks release the GIL); the threads end with the call, so a process may fork
-    afterwards."""
+    (compiled tasks release the GIL). The pool's threads end with the call; numba's own
+    threading layer, started by ``get_num_threads``, is the fork-safe one that
+    :mod:`vivgym` selects."""
     threads = min(count, numba.get_num_threads())
     if threads <= 1:
         for c in range(count):
@@ -300,7 +303,7 @@ class MultiModeLawson:
         """Advance states ``x`` (``(B, d)``) by ``n_steps`` steps; record every ``stride``
         steps (0: none). Returns the final states and the records ``(B, n_steps // stride,
         d)``, as :meth:`vivgym.physics.rom.LawsonBatch.advance`."""
-        x = np.atleast_2d(np.asarray(x, dtype=float))
+        x = np.array(x, dtype=float, ndmin=2)  # a copy: a one-column chunk is a view of x
         if x.shape != (self.batch_size, self.dimension):
             raise ValueError(f"x: expected shape {(self.batch_size, self.dimension)}, "
                              f"got {x.shape}")
