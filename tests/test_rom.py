@@ -274,3 +274,19 @@ def test_expm_batch_matches_scipy() -> None:
         a = rng.standard_normal((10, 8, 8)) * scale
         want = np.stack([scipy.linalg.expm(m) for m in a])
         np.testing.assert_allclose(expm_batch(a), want, rtol=0, atol=1e-13 * np.abs(want).max())
+
+
+@pytest.mark.parametrize("width", [1, 8, 64])
+def test_chunks_are_new_arrays_holding_every_row(width: int) -> None:
+    """The kernels advance chunks in place, so a chunk is never a view of the caller's
+    rows (a one-column chunk of a contiguous batch would be one); unchunking gives the rows
+    back, the padding dropped."""
+    from vivgym.physics.rom.lawson import _chunk, _unchunk
+
+    rows = np.arange(5 * 6, dtype=float).reshape(5, 6)
+    chunks = _chunk(rows, width)
+    assert chunks.shape == (-(-5 // width), 6, width) and chunks.flags["C_CONTIGUOUS"]
+    assert not np.shares_memory(chunks, rows)
+    assert np.array_equal(_unchunk(chunks, 5), rows)
+    if width > 5:  # padded with copies of the last row
+        assert np.array_equal(chunks[0, :, 5:], np.repeat(rows[-1][:, None], width - 5, 1))

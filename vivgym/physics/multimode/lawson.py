@@ -303,7 +303,7 @@ class MultiModeLawson:
         """Advance states ``x`` (``(B, d)``) by ``n_steps`` steps; record every ``stride``
         steps (0: none). Returns the final states and the records ``(B, n_steps // stride,
         d)``, as :meth:`vivgym.physics.rom.LawsonBatch.advance`."""
-        x = np.array(x, dtype=float, ndmin=2)  # a copy: a one-column chunk is a view of x
+        x = np.atleast_2d(np.asarray(x, dtype=float))
         if x.shape != (self.batch_size, self.dimension):
             raise ValueError(f"x: expected shape {(self.batch_size, self.dimension)}, "
                              f"got {x.shape}")

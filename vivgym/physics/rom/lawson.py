@@ -176,14 +176,15 @@ def _chunk_kernel(width: int, n: int):
 
 
 def _chunk(a: NDArray, width: int) -> NDArray:
-    """(B, ...) → (n_chunks, ..., width), padding with copies of the last row."""
+    """(B, ...) → (n_chunks, ..., width), padding with copies of the last row: a new
+    C-contiguous array, never a view of ``a`` (kernels advance it in place)."""
     batch = a.shape[0]
     n_chunks = -(-batch // width)
     pad = n_chunks * width - batch
     if pad:
         a = np.concatenate([a, np.repeat(a[-1:], pad, axis=0)])
     a = a.reshape((n_chunks, width, *a.shape[1:]))
-    return np.ascontiguousarray(np.moveaxis(a, 1, -1))
+    return np.array(np.moveaxis(a, 1, -1), order="C")
 
 
 def _unchunk(a: NDArray, batch: int) -> NDArray:
@@ -249,9 +250,9 @@ class LawsonBatch:
         coefficients = np.stack([self.h, 0.5 * self.h, self.h / 6.0, np.full_like(self.h, 2.0)],
                                 axis=1)
         dtype = np.dtype(self.precision)
-        self._p = _chunk(params, width).astype(dtype)
-        self._e = _chunk(expm_batch(half), width).astype(dtype)
-        self._h = _chunk(coefficients, width).astype(dtype)
+        self._p = _chunk(params, width).astype(dtype, copy=False)
+        self._e = _chunk(expm_batch(half), width).astype(dtype, copy=False)
+        self._h = _chunk(coefficients, width).astype(dtype, copy=False)
 
     @property
     def batch_size(self) -> int:
@@ -289,7 +290,7 @@ class LawsonBatch:
                              f"got {x.shape}")
         if n_steps < 0 or stride < 0:
             raise ValueError("n_steps and stride must be >= 0")
-        xc = _chunk(x, self._width).astype(self.precision)  # a copy: the caller's x is kept
+        xc = _chunk(x, self._width).astype(self.precision, copy=False)  # a new array
         n_rec = n_steps // stride if stride > 0 else 0
         records = np.empty((xc.shape[0], n_rec, *xc.shape[1:]), dtype=xc.dtype)
         kernel = _chunk_kernel(self._width, (self.dimension - 4) // 2)
