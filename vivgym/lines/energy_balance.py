@@ -36,8 +36,6 @@ from __future__ import annotations
 import math
 from typing import Any
 
-import scipy.optimize
-
 from vivgym.lines.config import Line
 from vivgym.lines.dampers import Damper, damper_power, dynamic_stiffness
 from vivgym.lines.modes import shedding_frequency
@@ -117,6 +115,8 @@ def energy_balance(line: Line, wind_speed: float | None = None,
     tiny = 1e-9 * line.diameter
     if residual(top) >= 0.0:
         raise ValueError("energy balance: no root below 1.05 D (the wind outruns damping)")
+    import scipy.optimize  # most of a second to import: only when a balance is solved
+
     y = scipy.optimize.brentq(residual, tiny, top, xtol=1e-15, rtol=1e-13)
     yb = bending_amplitude(y, f, line.tension, line.mass, line.ei)
     stress = None

@@ -326,7 +326,7 @@ def rhs_scratch(K: int, series: tuple) -> tuple[NDArray, NDArray]:
             np.empty((max(series[4][0], 1), 1), dtype=np.complex128))
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")  # inlined: the call's cost was a quarter of a step
 def slow_rhs(a: NDArray, b: NDArray, linear: NDArray, lift: NDArray, gain: NDArray,
              stretch: NDArray, relative: NDArray, cubic_gain: NDArray, scalars: NDArray,
              wake_index: NDArray, wake_value: NDArray, feedback: NDArray, series: tuple,

@@ -16,6 +16,7 @@ modes beating, say), it integrates on and reports the envelope of the last windo
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -44,13 +45,20 @@ _E = np.array([71 / 57600, 0, -71 / 16695, 71 / 1920, -17253 / 339200, 22 / 525,
 """Dormand–Prince 5(4) tableau (the last row of ``_A`` is the fifth-order solution)."""
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _flow(z: NDArray, args: tuple, out: NDArray, scratch: tuple) -> None:
     """``out = f(z)`` (:func:`slow_rhs`; ``scratch`` from :func:`rhs_scratch`)."""
     K = z.shape[0] // 2
     slow_rhs(z[:K], z[K:], args[0], args[1], args[2], args[3], args[4], args[5], args[6],
              args[7], args[8], args[9], args[10], args[11], out[:K], out[K:], scratch[0],
              scratch[1])
+
+
+@numba.njit(cache=True, inline="always")
+def _modulus(x: complex) -> float:
+    """``|x|`` without ``hypot``'s guard against overflow (the flow's amplitudes are O(1)),
+    a tenth of an integration step's cost."""
+    return math.sqrt(x.real * x.real + x.imag * x.imag)
 
 
 @numba.njit(cache=True)
@@ -78,14 +86,14 @@ def _integrate(z: NDArray, args: tuple, duration: float, h: float, rtol: float,
             e = 0j
             for r in range(7):
                 e += _E[r] * k[r, i]
-            scale = rtol * (abs(z[i]) + abs(stage[i])) + 1e-14
-            err = max(err, abs(h * e) / scale)
+            scale = rtol * (_modulus(z[i]) + _modulus(stage[i])) + 1e-14
+            err = max(err, h * _modulus(e) / scale)
         if err <= 1.0:
             t += h
             z[:] = stage
             k[0] = k[6]
             for i in range(d):
-                peak[i] = max(peak[i], abs(z[i]))
+                peak[i] = max(peak[i], _modulus(z[i]))
         h *= min(4.0, max(0.2, 0.9 * (1.0 / max(err, 1e-10)) ** 0.2))
     return z, h
 

@@ -2,11 +2,15 @@
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
-import scipy.integrate
 from numpy.typing import ArrayLike, NDArray
 
 from vivgym.physics.rom.equations import HEAD, rhs, state_size
+
+if TYPE_CHECKING:  # scipy.integrate takes most of a second to import: only when called
+    import scipy.integrate
 
 __all__ = [
     "integrate_reference",
@@ -39,6 +43,8 @@ def integrate_reference(p: ArrayLike, x0: ArrayLike, t_span: tuple[float, float]
 
     def fun(_t: float, x: NDArray) -> NDArray:
         return rhs(x, p)
+
+    import scipy.integrate
 
     return scipy.integrate.solve_ivp(fun, t_span, x0, method=method, rtol=rtol, atol=atol,
                                      t_eval=t_eval)
