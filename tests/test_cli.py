@@ -136,6 +136,35 @@ def test_bench_reports_the_three_rates() -> None:
     assert result["single_periods_per_s"] > 20 * result["naive_periods_per_s"]
 
 
+def test_the_command_line_starts_without_scipy_integrate_or_optimize() -> None:
+    """Both take most of a second to import: only the commands that solve with them do."""
+    code = ("import sys; from vivgym.cli.main import build_parser; build_parser(); "
+            "import vivgym.lines.sweep, vivgym.physics.rom; "
+            "print(sorted(m for m in ('scipy.integrate', 'scipy.optimize') if m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True).stdout
+    assert out.strip() == "[]"
+
+
+def test_benches_time_their_runs_in_turn() -> None:
+    """``_best_of_each`` runs each function once per round, in turn, and keeps the best."""
+    import time
+
+    from vivgym.bench import _best_of_each
+
+    calls: list[int] = []
+
+    def run(i: int, pause: float):
+        def go() -> None:
+            calls.append(i)
+            time.sleep(pause)
+        return go
+
+    best = _best_of_each([run(0, 0.05), run(1, 0.001)], 3)
+    assert calls == [0, 1, 0, 1, 0, 1]
+    assert best[0] >= 0.05 and best[1] >= 0.001  # each its own function's time
+
+
 def test_frc_json_lists_ordered_branches_with_stability(tmp_path: Path,
                                                         capsys: pytest.CaptureFixture[str]
                                                         ) -> None:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import time
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
 import numpy as np
@@ -31,6 +32,19 @@ def _best_of(fn, repeats: int) -> float:
         fn()
         best = min(best, time.perf_counter() - start)
     return float(best)
+
+
+def _best_of_each(fns: Sequence[Callable[[], object]], repeats: int) -> list[float]:
+    """The best wall time of each of ``fns`` over ``repeats`` rounds that run them in turn:
+    a machine whose speed drifts during the run slows them all alike, so their ratios hold
+    better than with each timed in a block of its own."""
+    best = [np.inf] * len(fns)
+    for _ in range(repeats):
+        for i, fn in enumerate(fns):
+            start = time.perf_counter()
+            fn()
+            best[i] = min(best[i], time.perf_counter() - start)
+    return [float(b) for b in best]
 
 
 def bench_rom(*, naive_periods: float = 100.0, single_periods: float = 20000.0,

@@ -3,11 +3,13 @@ measured in one run (ratios are what counts on a noisy machine)."""
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
 
 from vivgym.bench import _best_of as _best
+from vivgym.bench import _best_of_each
 from vivgym.physics.multimode.equations import MultiModeParameters
 from vivgym.physics.multimode.lawson import MultiModeLawson
 from vivgym.physics.rom import DEFAULT_STEPS_PER_PERIOD, LawsonBatch
@@ -23,7 +25,8 @@ def bench_multimode(*, batch_size: int = 256, periods: float = 200.0, modes: int
     without damper (exact zeros skipped) and with its Stockbridge damper, batch float64:
     matched on the sine band (:func:`~vivgym.lines.simulate.rom_model`, what ``line
     simulate --backend rom`` runs; dense matrices, the sine basis's wake sum) and with its
-    branches on undamped coupled modes (dense, the wake tensor too), and (c) wall times of
+    branches on undamped coupled modes (dense, the wake tensor too), the four timed in turn
+    over ``repeats`` rounds (the best of each), and (c) wall times of
     the ``modes``-mode slow flow's steady states at 5 m/s (power-law damping ratio fixed at
     its converged value): every stable single-frequency
     state by Newton from each mode's free wake
@@ -48,14 +51,14 @@ def bench_multimode(*, batch_size: int = 256, periods: float = 200.0, modes: int
     x1 = np.repeat(initial_state(system, basis)[None], batch_size, axis=0)
     steps = int(periods * DEFAULT_STEPS_PER_PERIOD)
     one.advance(x1, 10)
-    t_one = _best(lambda: one.advance(x1, steps), repeats)
     bare, damped = (load_line(CONFIG_ROOT / "lines" / f"{name}.yaml")
                     for name in ("drake_300m", "drake_300m_damper"))
-    t_many, t_damper, t_coupled = (
-        _time_multimode(model.params, batch_size, steps, repeats) for model in (
+    runs = [lambda: one.advance(x1, steps)] + [
+        _multimode_run(model.params, batch_size, steps) for model in (
             line_model(bare, 3.0, modes, damping_ratio=2.5e-4),
             rom_model(line_model(damped, 3.0, modes, damping_ratio=2.5e-4, condensed=True)),
-            line_model(damped, 3.0, modes, damping_ratio=2.5e-4)))
+            line_model(damped, 3.0, modes, damping_ratio=2.5e-4))]
+    t_one, t_many, t_damper, t_coupled = _best_of_each(runs, repeats)
     line = bare
     steady_model = line_model(line, 5.0, modes, damping_ratio=6.7e-4)
     _, state = slowflow_response(steady_model)
@@ -83,14 +86,14 @@ def bench_multimode(*, batch_size: int = 256, periods: float = 200.0, modes: int
             "slowflow_states_s": t_states, "slowflow_stable_states": stable}
 
 
-def _time_multimode(p: MultiModeParameters, batch_size: int, steps: int, repeats: int
-                    ) -> float:
-    """Best wall time of ``steps`` Lawson steps of the ROM ``p`` (``batch_size`` copies, wake
-    seeded at 1e-3)."""
+def _multimode_run(p: MultiModeParameters, batch_size: int, steps: int
+                   ) -> Callable[[], object]:
+    """``steps`` Lawson steps of the ROM ``p`` (``batch_size`` copies, wake seeded at 1e-3),
+    compiled and warmed up, to be timed."""
     modes = p.modes
     many = MultiModeLawson(np.repeat(p.vector[None], batch_size, axis=0), modes,
                            p.n_absorbers, DEFAULT_STEPS_PER_PERIOD)
     xm = np.zeros((batch_size, many.dimension))
     xm[:, 2 * modes:4 * modes:2] = 1e-3
     many.advance(xm, 10)
-    return _best(lambda: many.advance(xm, steps), repeats)
+    return lambda: many.advance(xm, steps)
