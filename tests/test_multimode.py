@@ -295,6 +295,17 @@ def test_slow_flow_wake_series_is_the_tensor_sum():
     assert np.max(np.abs(out[1][7:])) > 0.1
 
 
+def test_chunk_width_gives_every_thread_a_chunk() -> None:
+    """One column runs alone, small batches in chunks of 16, and chunks of 128 only once every
+    thread has one (else 64, so that no thread idles)."""
+    from vivgym.physics.multimode.lawson import _chunk_width
+
+    assert _chunk_width(1, 2) == 1
+    assert [_chunk_width(b, 2) for b in (2, 128)] == [16, 16]
+    assert [_chunk_width(b, 2) for b in (129, 255, 256, 1000)] == [64, 64, 128, 128]
+    assert [_chunk_width(b, 4) for b in (256, 511, 512)] == [64, 64, 128]
+
+
 def test_chunks_in_threads_are_each_column_alone() -> None:
     """33 trajectories of the bare Drake band make three chunks of 16 columns, the last
     padded, run in threads: each column ends, and is recorded, exactly as in a batch of its

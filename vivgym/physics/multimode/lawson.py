@@ -20,10 +20,10 @@ dense computation's, less terms that are exactly zero, so results agree to round
 for every trajectory of the batch it is read once per entry instead of once per column, and on
 the sine basis of a bare span the saturation is not summed over the tensor at all but over the
 cosine series of ``Q²`` (:mod:`vivgym.physics.multimode.sine_wake`: 2K² + K(K+1) products
-instead of the tensor's 310 nonzero entries for seven modes). Batches come in chunks of 16 or 64
-columns so that LLVM vectorises the loops over them; the chunks run in threads, each a compiled
-loop over the steps that releases the GIL (one combination of sizes compiles in about 45 s on
-2 cores, against about 3 minutes inside a parallel ``prange``).
+instead of the tensor's 310 nonzero entries for seven modes). Batches come in chunks of 16, 64
+or 128 columns so that LLVM vectorises the loops over them; the chunks run in threads, each a
+compiled loop over the steps that releases the GIL (one combination of sizes compiles in about
+45 s on 2 cores, against about 3 minutes inside a parallel ``prange``).
 """
 
 from __future__ import annotations
@@ -206,9 +206,18 @@ def _each_chunk(task: Callable[[int], None], count: int) -> None:
             pass
 
 
-def _chunk_width(batch: int) -> int:
-    """Columns per chunk: 16 or more vectorise (fewer are unrolled into scalar code)."""
-    return 1 if batch == 1 else 16 if batch <= 128 else 64
+def _chunk_width(batch: int, threads: int | None = None) -> int:
+    """Columns per chunk: 16 or more vectorise (fewer are unrolled into scalar code), and
+    wider chunks amortise each step's loop over more columns. 128 once every thread
+    (default ``numba.get_num_threads()``) gets a whole chunk of them; 256 columns of the
+    bare 7-mode ROM run in 0.90 of the time of chunks of 64 on 2 cores (``vivgym bench
+    multimode``)."""
+    threads = numba.get_num_threads() if threads is None else threads
+    if batch == 1:
+        return 1
+    if batch <= 128:
+        return 16
+    return 128 if batch >= 128 * threads else 64
 
 
 @dataclass
