@@ -210,8 +210,7 @@ def _chunk_width(batch: int, threads: int | None = None) -> int:
     """Columns per chunk: 16 or more vectorise (fewer are unrolled into scalar code), and
     wider chunks amortise each step's loop over more columns. 128 once every thread
     (default ``numba.get_num_threads()``) gets a whole chunk of them; 256 columns of the
-    bare 7-mode ROM run in 0.90 of the time of chunks of 64 on 2 cores (``vivgym bench
-    multimode``)."""
+    bare 7-mode ROM run in 0.90–0.97 of the time of chunks of 64 on 2 cores."""
     threads = numba.get_num_threads() if threads is None else threads
     if batch == 1:
         return 1
