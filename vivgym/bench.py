@@ -25,13 +25,9 @@ BENCH_CONFIG = CONFIG_ROOT / "paper" / "fig8.yaml"
 """The benchmark's parameter set: paper Fig. 8 with nonlinear absorbers (γ = k)."""
 
 
-def _best_of(fn, repeats: int) -> float:
-    best = np.inf
-    for _ in range(repeats):
-        start = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - start)
-    return float(best)
+def _best_of(fn: Callable[[], object], repeats: int) -> float:
+    """The best wall time of ``fn`` over ``repeats`` runs."""
+    return _best_of_each([fn], repeats)[0]
 
 
 def _best_of_each(fns: Sequence[Callable[[], object]], repeats: int) -> list[float]:
