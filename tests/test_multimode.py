@@ -31,7 +31,7 @@ from vivgym.physics.multimode.sine_wake import (
     sine_wake_tables,
 )
 from vivgym.physics.multimode.slowflow import rhs_scratch, slow_flow_model, slow_rhs
-from vivgym.physics.multimode.steady import _residual, _residual_jacobian
+from vivgym.physics.multimode.steady import _residual, _residual_jacobian, settle
 from vivgym.resources import CONFIG_ROOT
 
 PAPER_SETS = ("fig2", "fig7", "fig8", "fig10", "fig14")
@@ -294,6 +294,27 @@ def test_slow_flow_wake_series_is_the_tensor_sum():
     assert np.max(np.abs(out[0] - out[1])) <= 1e-13 * np.max(np.abs(out[1]))
     assert np.max(np.abs(out[1][7:])) > 0.1
 
+
+
+def test_a_step_that_overflows_is_rejected_not_taken():
+    """Dormand–Prince started with a step far past its stability limit overflows to a NaN
+    error estimate: the step is rejected and cut, so the end state is that of a sensible
+    first step (it was taken, garbage of 1e124, before); a state that is not finite is
+    handed back at once instead of being integrated."""
+    line = load_line(CONFIG_ROOT / "lines" / "drake_300m.yaml")
+    flow = line_slow_flow(line_model(line, 3.0, 7, damping_ratio=1e-3))
+    z0 = np.zeros(14, dtype=complex)
+    z0[7:] = 0.05
+    reference, _ = settle(flow, z0, 2000.0)
+    assert 0.0 < np.max(np.abs(reference[:7])) < 1e-2
+    for first_step in (1e6, 1e200):
+        z, step = settle(flow, z0, 2000.0, first_step)
+        assert np.all(np.isfinite(z)) and 0.0 < step < 100.0
+        assert np.max(np.abs(z - reference)) <= 1e-5 * np.max(np.abs(reference))  # rtol
+    broken = z0.copy()
+    broken[9] = np.nan
+    z, _ = settle(flow, broken, 2000.0)
+    assert np.isnan(z[9]) and np.array_equal(z[:9], broken[:9])
 
 def test_chunk_width_gives_every_thread_a_chunk() -> None:
     """One column runs alone, small batches in chunks of 16, and chunks of 128 only once every

@@ -65,8 +65,15 @@ def _modulus(x: complex) -> float:
 def _integrate(z: NDArray, args: tuple, duration: float, h: float, rtol: float,
                peak: NDArray) -> tuple[NDArray, float]:
     """Dormand–Prince 5(4) from ``z`` over ``duration``; returns the end state and the last
-    step, and raises ``peak[i]`` to the largest ``|z_i|`` met at the steps."""
+    step, and raises ``peak[i]`` to the largest ``|z_i|`` met at the steps.
+
+    A step whose error estimate is not finite (it overflowed) is rejected and the step cut
+    fivefold; a state that is not finite to begin with is returned as it is. Raises
+    ``RuntimeError`` when the step falls below ``1e-12`` of ``duration``."""
     d = z.shape[0]
+    for i in range(d):
+        if not (math.isfinite(z[i].real) and math.isfinite(z[i].imag)):
+            return z, h
     k = np.empty((7, d), dtype=np.complex128)
     stage = np.empty(d, dtype=np.complex128)
     scratch = rhs_scratch(d // 2, args[10])
@@ -74,6 +81,9 @@ def _integrate(z: NDArray, args: tuple, duration: float, h: float, rtol: float,
     _flow(z, args, k[0], scratch)
     while t < duration:
         h = min(h, duration - t)
+        if h < 1e-12 * duration:
+            raise RuntimeError("slow flow: the integration step fell below 1e-12 of the "
+                               "duration (the flow blows up)")
         for s in range(1, 7):
             for i in range(d):
                 acc = z[i]
@@ -87,14 +97,19 @@ def _integrate(z: NDArray, args: tuple, duration: float, h: float, rtol: float,
             for r in range(7):
                 e += _E[r] * k[r, i]
             scale = rtol * (_modulus(z[i]) + _modulus(stage[i])) + 1e-14
-            err = max(err, h * _modulus(e) / scale)
+            ratio = h * _modulus(e) / scale
+            if ratio > err or ratio != ratio:  # a NaN stays (``max`` would drop it)
+                err = ratio
         if err <= 1.0:
             t += h
             z[:] = stage
             k[0] = k[6]
             for i in range(d):
                 peak[i] = max(peak[i], _modulus(z[i]))
-        h *= min(4.0, max(0.2, 0.9 * (1.0 / max(err, 1e-10)) ** 0.2))
+        if err <= 1e30:
+            h *= min(4.0, max(0.2, 0.9 * (1.0 / max(err, 1e-10)) ** 0.2))
+        else:  # overflowed, or NaN
+            h *= 0.2
     return z, h
 
 
