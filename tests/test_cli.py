@@ -137,9 +137,13 @@ def test_bench_reports_the_three_rates() -> None:
 
 
 def test_the_command_line_starts_without_scipy_integrate_or_optimize() -> None:
-    """Both take most of a second to import: only the commands that solve with them do."""
+    """Both take most of a second to import: the parser does not, nor an energy balance
+    (a worker of ``line sweep`` solves one for each point's first damping ratio)."""
     code = ("import sys; from vivgym.cli.main import build_parser; build_parser(); "
             "import vivgym.lines.sweep, vivgym.physics.rom; "
+            "from vivgym.lines.config import load_line; "
+            "from vivgym.lines.energy_balance import energy_balance; "
+            "energy_balance(load_line('drake_300m_damper'), 3.0); "
             "print(sorted(m for m in ('scipy.integrate', 'scipy.optimize') if m in sys.modules))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True).stdout

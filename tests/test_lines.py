@@ -151,6 +151,40 @@ def test_energy_balance_of_drake_at_3_m_s() -> None:
         math.pi * d * e * math.sqrt(1.628 / line.ei) * f * y, rel=0.01)
 
 
+
+@pytest.mark.parametrize("name", ["drake_300m", "drake_300m_damper"])
+def test_energy_balance_root_is_brents(name) -> None:
+    """The balance's bisection lands on the root scipy's Brent method finds in the same
+    bracket, to 1e-12, for both clamp motions at 1–7 m/s; an end that does not bracket a
+    fall through zero is an error."""
+    import scipy.optimize
+
+    from vivgym.lines.energy_balance import (
+        bracketed_root,
+        dampers_power,
+        energy_balance,
+        self_damping_power,
+        wind_power,
+    )
+    from vivgym.lines.modes import shedding_frequency
+
+    line = load_line(name)
+    for wind in (1.0, 2.5, 4.0, 7.0):
+        f = shedding_frequency(line, wind)
+        for clamp in ("standing_wave", "wave_impedance"):
+            def residual(y: float, clamp: str = clamp, f: float = f) -> float:
+                return (wind_power(line, y, f) - self_damping_power(line, y, f)
+                        - dampers_power(line, y, f, clamp))
+
+            brent = scipy.optimize.brentq(residual, 1e-9 * line.diameter,
+                                          1.05 * line.diameter, xtol=1e-15, rtol=1e-13)
+            y = energy_balance(line, wind, clamp=clamp)["y_max_m"]
+            assert y == pytest.approx(brent, rel=1e-12)
+    with pytest.raises(ValueError, match="fall through zero"):
+        bracketed_root(lambda y: 1.0 - y, 2.0, 3.0)
+    with pytest.raises(ValueError, match="0 < low < high"):
+        bracketed_root(lambda y: 1.0 - y, 0.0, 3.0)
+
 def test_bending_amplitude_and_stress_limits() -> None:
     """For k x_b → 0 the boundary-layer shape makes K·Y_b the clamp-curvature stress exactly;
     Y_b grows linearly with y_max."""

@@ -28,12 +28,14 @@ At the shedding frequency ``f = St U / D`` the conductor vibrates at the amplitu
   clamp (``X ≈ y Z₀/|S|``; docs/lines.md §4, §10). A damper on a node of the wave
   (``sin k x_d = 0``) does not move either way.
 
-The root is bracketed on ``0 < y ≤ 1.05 D``, where ``fnc`` has fallen below zero.
+The root is bracketed on ``0 < y ≤ 1.05 D``, where ``fnc`` has fallen below zero, and found
+by bisection (:func:`bracketed_root`).
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from typing import Any
 
 from vivgym.lines.config import Line
@@ -41,8 +43,8 @@ from vivgym.lines.dampers import Damper, damper_power, dynamic_stiffness
 from vivgym.lines.modes import shedding_frequency
 from vivgym.lines.stress import bending_amplitude, clamp_stress, poffenberger_swart
 
-__all__ = ["CIGRE_FNC", "CLAMP_MOTIONS", "clamp_motion", "dampers_power", "energy_balance",
-           "reduced_wind_power", "self_damping_power", "wind_power"]
+__all__ = ["CIGRE_FNC", "CLAMP_MOTIONS", "bracketed_root", "clamp_motion", "dampers_power",
+           "energy_balance", "reduced_wind_power", "self_damping_power", "wind_power"]
 
 CIGRE_FNC = (-99.73, 101.62, 0.1627, 0.2256)
 """Coefficients of ``x³, x², x, 1`` of the CIGRE reduced power curve ``fnc(x)``."""
@@ -115,9 +117,7 @@ def energy_balance(line: Line, wind_speed: float | None = None,
     tiny = 1e-9 * line.diameter
     if residual(top) >= 0.0:
         raise ValueError("energy balance: no root below 1.05 D (the wind outruns damping)")
-    import scipy.optimize  # most of a second to import: only when a balance is solved
-
-    y = scipy.optimize.brentq(residual, tiny, top, xtol=1e-15, rtol=1e-13)
+    y = bracketed_root(residual, tiny, top)
     yb = bending_amplitude(y, f, line.tension, line.mass, line.ei)
     stress = None
     if line.wire_diameter is not None:
@@ -127,3 +127,30 @@ def energy_balance(line: Line, wind_speed: float | None = None,
             "wind_power_w_per_m": wind_power(line, y, f), "clamp": clamp,
             "clamp_stress_pa": None if line.wire_diameter is None else clamp_stress(
                 y, f, line.mass, line.ei, line.wire_diameter, line.wire_modulus)}
+
+
+def bracketed_root(residual: Callable[[float], float], low: float, high: float,
+                   rtol: float = 1e-13) -> float:
+    """A root of ``residual`` between ``low`` and ``high`` (``0 < low < high``), where it
+    falls from positive to negative, by bisection to ``rtol`` of the root (or to the
+    resolution of floats).
+
+    About 55 evaluations for the balance's bracket, a millisecond with dampers: a tenth of
+    the cost of importing ``scipy.optimize`` (most of a second), which every command that
+    solves a balance, and every worker of a sweep, would otherwise pay. Raises
+    ``ValueError`` when the ends do not bracket a fall through zero.
+    """
+    if not 0.0 < low < high:
+        raise ValueError(f"bracket: need 0 < low < high, got {low!r}, {high!r}")
+    if not (residual(low) > 0.0 > residual(high)):
+        raise ValueError(f"bracket: the residual must fall through zero on [{low!r}, "
+                         f"{high!r}]")
+    while high - low > rtol * low:
+        middle = 0.5 * (low + high)
+        if middle in (low, high):
+            break
+        if residual(middle) > 0.0:
+            low = middle
+        else:
+            high = middle
+    return 0.5 * (low + high)
