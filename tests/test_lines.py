@@ -151,11 +151,10 @@ def test_energy_balance_of_drake_at_3_m_s() -> None:
         math.pi * d * e * math.sqrt(1.628 / line.ei) * f * y, rel=0.01)
 
 
-
 @pytest.mark.parametrize("name", ["drake_300m", "drake_300m_damper"])
 def test_energy_balance_root_is_brents(name) -> None:
     """The balance's bisection lands on the root scipy's Brent method finds in the same
-    bracket, to 1e-12, for both clamp motions at 1–7 m/s; an end that does not bracket a
+    bracket, to 1e-11, for both clamp motions at 1–7 m/s; an end that does not bracket a
     fall through zero is an error."""
     import scipy.optimize
 
@@ -179,11 +178,15 @@ def test_energy_balance_root_is_brents(name) -> None:
             brent = scipy.optimize.brentq(residual, 1e-9 * line.diameter,
                                           1.05 * line.diameter, xtol=1e-15, rtol=1e-13)
             y = energy_balance(line, wind, clamp=clamp)["y_max_m"]
-            assert y == pytest.approx(brent, rel=1e-12)
+            assert y == pytest.approx(brent, rel=1e-11)  # brentq: xtol 1e-15 m absolute
     with pytest.raises(ValueError, match="fall through zero"):
         bracketed_root(lambda y: 1.0 - y, 2.0, 3.0)
     with pytest.raises(ValueError, match="0 < low < high"):
         bracketed_root(lambda y: 1.0 - y, 0.0, 3.0)
+    with pytest.raises(ValueError, match="NaN"):  # not a root at the edge of the NaNs
+        bracketed_root(lambda y: 1.0 if y < 0.4 else (math.nan if y < 0.9 else -1.0), 0.1,
+                       1.0)
+
 
 def test_bending_amplitude_and_stress_limits() -> None:
     """For k x_b → 0 the boundary-layer shape makes K·Y_b the clamp-curvature stress exactly;

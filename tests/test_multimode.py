@@ -295,19 +295,20 @@ def test_slow_flow_wake_series_is_the_tensor_sum():
     assert np.max(np.abs(out[1][7:])) > 0.1
 
 
-
 def test_a_step_that_overflows_is_rejected_not_taken():
-    """Dormand–Prince started with a step far past its stability limit overflows to a NaN
-    error estimate: the step is rejected and cut, so the end state is that of a sensible
-    first step (it was taken, garbage of 1e124, before); a state that is not finite is
-    handed back at once instead of being integrated."""
+    """Dormand–Prince started with a step far past its stability limit (about 5 here)
+    overflows to a NaN error estimate: the step is rejected and cut, so the end state is
+    that of a sensible first step (before, the step was taken and the state came back NaN).
+    A state that is not finite is handed back at once; a step that is not a positive
+    number is an error, not an endless loop; a last step of a few rounding units is
+    taken."""
     line = load_line(CONFIG_ROOT / "lines" / "drake_300m.yaml")
     flow = line_slow_flow(line_model(line, 3.0, 7, damping_ratio=1e-3))
     z0 = np.zeros(14, dtype=complex)
     z0[7:] = 0.05
     reference, _ = settle(flow, z0, 2000.0)
     assert 0.0 < np.max(np.abs(reference[:7])) < 1e-2
-    for first_step in (1e6, 1e200):
+    for first_step in (50.0, 2000.0):
         z, step = settle(flow, z0, 2000.0, first_step)
         assert np.all(np.isfinite(z)) and 0.0 < step < 100.0
         assert np.max(np.abs(z - reference)) <= 1e-5 * np.max(np.abs(reference))  # rtol
@@ -315,6 +316,14 @@ def test_a_step_that_overflows_is_rejected_not_taken():
     broken[9] = np.nan
     z, _ = settle(flow, broken, 2000.0)
     assert np.isnan(z[9]) and np.array_equal(z[:9], broken[:9])
+    for first_step in (0.0, -1.0, float("nan")):
+        with pytest.raises(RuntimeError, match="not positive"):
+            settle(flow, z0, 2000.0, first_step)
+    # t + (duration − t) rounds below duration here: the old loop then took a last step of
+    # one rounding unit (the floor of 1e-12 must not stop it)
+    z, _ = settle(flow, z0, 0.057758932708421494, 0.0251477854957711)
+    assert np.all(np.isfinite(z))
+
 
 def test_chunk_width_gives_every_thread_a_chunk() -> None:
     """One column runs alone, small batches in chunks of 16, and chunks of 128 only once every

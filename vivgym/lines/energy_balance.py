@@ -135,10 +135,11 @@ def bracketed_root(residual: Callable[[float], float], low: float, high: float,
     falls from positive to negative, by bisection to ``rtol`` of the root (or to the
     resolution of floats).
 
-    About 55 evaluations for the balance's bracket, a millisecond with dampers: a tenth of
-    the cost of importing ``scipy.optimize`` (most of a second), which every command that
+    About 55 evaluations for the balance's bracket, 0.2 ms on a bare span and 1–1.5 ms with a
+    damper, against most of a second to import ``scipy.optimize``, which every command that
     solves a balance, and every worker of a sweep, would otherwise pay. Raises
-    ``ValueError`` when the ends do not bracket a fall through zero.
+    ``ValueError`` when the ends do not bracket a fall through zero, or when the residual is
+    NaN on the way.
     """
     if not 0.0 < low < high:
         raise ValueError(f"bracket: need 0 < low < high, got {low!r}, {high!r}")
@@ -149,7 +150,10 @@ def bracketed_root(residual: Callable[[float], float], low: float, high: float,
         middle = 0.5 * (low + high)
         if middle in (low, high):
             break
-        if residual(middle) > 0.0:
+        value = residual(middle)
+        if value != value:
+            raise ValueError(f"bracket: the residual is NaN at {middle!r}")
+        if value > 0.0:
             low = middle
         else:
             high = middle

@@ -67,9 +67,11 @@ def _integrate(z: NDArray, args: tuple, duration: float, h: float, rtol: float,
     """Dormand–Prince 5(4) from ``z`` over ``duration``; returns the end state and the last
     step, and raises ``peak[i]`` to the largest ``|z_i|`` met at the steps.
 
-    A step whose error estimate is not finite (it overflowed) is rejected and the step cut
-    fivefold; a state that is not finite to begin with is returned as it is. Raises
-    ``RuntimeError`` when the step falls below ``1e-12`` of ``duration``."""
+    A step whose error estimate is not finite (it overflowed, or a stage passed ~1e154,
+    where ``|z|`` overflows) is rejected and the step cut fivefold; a state that is not
+    finite to begin with is returned as it is. Raises ``RuntimeError`` when the step is not
+    a positive number or falls below ``1e-12`` of ``duration`` (the last step, cut to the
+    time left, may be shorter)."""
     d = z.shape[0]
     for i in range(d):
         if not (math.isfinite(z[i].real) and math.isfinite(z[i].imag)):
@@ -80,10 +82,13 @@ def _integrate(z: NDArray, args: tuple, duration: float, h: float, rtol: float,
     t = 0.0
     _flow(z, args, k[0], scratch)
     while t < duration:
-        h = min(h, duration - t)
-        if h < 1e-12 * duration:
-            raise RuntimeError("slow flow: the integration step fell below 1e-12 of the "
-                               "duration (the flow blows up)")
+        if not (h > 0.0 and h >= 1e-12 * duration):  # NaN fails both
+            raise RuntimeError("slow flow: the integration step is not positive or fell "
+                               "below 1e-12 of the duration (a flow that blows up, or a "
+                               "bad first step)")
+        last = h >= duration - t
+        if last:
+            h = duration - t
         for s in range(1, 7):
             for i in range(d):
                 acc = z[i]
@@ -97,11 +102,11 @@ def _integrate(z: NDArray, args: tuple, duration: float, h: float, rtol: float,
             for r in range(7):
                 e += _E[r] * k[r, i]
             scale = rtol * (_modulus(z[i]) + _modulus(stage[i])) + 1e-14
-            ratio = h * _modulus(e) / scale
+            ratio = h * _modulus(e) / scale if scale < math.inf else math.nan
             if ratio > err or ratio != ratio:  # a NaN stays (``max`` would drop it)
                 err = ratio
         if err <= 1.0:
-            t += h
+            t = duration if last else t + h  # exactly: no sliver of a step left over
             z[:] = stage
             k[0] = k[6]
             for i in range(d):
