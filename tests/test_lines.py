@@ -19,6 +19,7 @@ from vivgym.lines import (
     lock_in,
     taut_beam_frequency,
 )
+from vivgym.lines.catalog import E_ALUMINIUM
 
 DRAKE = {"diameter": 0.02814, "mass": 1.628, "ea": 3.9e7, "rts": 140000.0}
 
@@ -58,6 +59,20 @@ def test_the_tension_parameter_of_a_real_span_is_in_the_thousands() -> None:
     assert tension_parameter(drake(44.0, 300.0, 0.2)) == pytest.approx(5351.0, rel=1e-3)
 
 
+@pytest.mark.parametrize("name", sorted(CONDUCTORS))
+def test_every_catalog_stranding_gives_its_published_diameter_and_mass(name) -> None:
+    """Each entry's wires (the ASTM B232 stranding) make its published diameter to 0.2 %
+    and its published mass less the lay's 1–3 % (aluminium 2703, steel 7780 kg/m³): a slip
+    in a wire diameter, the diameter or the mass shows; the outer wires are aluminium."""
+    c = CONDUCTORS[name]
+    assert c.stranded_diameter == pytest.approx(c.diameter, rel=2e-3)
+    wires = sum(layer.area * (2703.0 if layer.modulus < 1e11 else 7780.0) for layer in c.layers)
+    assert 0.97 < wires / c.mass < 0.99
+    assert c.outer_modulus == E_ALUMINIUM and c.ei_min < c.ei_max
+    assert line_from_dict({"conductor": {"catalog": name.upper()}, "span": 300.0,
+                           "tension": {"fraction_rts": 0.2}}).diameter == c.diameter
+
+
 def test_drakes_stranding_gives_its_published_sizes_and_stiffness_range() -> None:
     """26 aluminium wires of 4.44 mm on 7 steel wires of 3.45 mm: the envelope is the
     published 28.14 mm; EI between 44 (slipping) and 1600 N m² (stuck); EA near 3.9e7 N."""
@@ -93,8 +108,8 @@ def test_lock_in_names_the_mode_nearest_to_the_shedding_frequency(wind: float) -
 @pytest.mark.parametrize(("data", "needle"), [
     ({"conductor": {"catalog": "drake"}, "span": 300, "tension": {"fraction_rts": 0.2},
       "sag": 3}, "sag: unknown key"),
-    ({"conductor": {"catalog": "hawk"}, "span": 300, "tension": {"fraction_rts": 0.2}},
-     "conductor.catalog: no conductor 'hawk'"),
+    ({"conductor": {"catalog": "unobtainium"}, "span": 300,
+      "tension": {"fraction_rts": 0.2}}, "conductor.catalog: no conductor 'unobtainium'"),
     ({"conductor": {"diameter": 0.03}, "span": 300, "tension": {"newtons": 1e4}},
      "conductor: missing mass, ei, ea, rts"),
     ({"conductor": {"catalog": "drake"}, "span": 300, "tension": {"fraction_rts": 1.2}},

@@ -120,14 +120,41 @@ class Conductor:
 
 _TABLE = "ASTM B232 ACSR, manufacturer's table (Southwire Overhead Conductor Manual, 2007)"
 
+_INCH = 0.0254
+_LB_PER_KFT = 0.45359237 / 304.8
+_LBF = 4.4482216152605
+
+_CORES = {7: (1, 6), 19: (1, 6, 12)}
+_ALUMINIUM = {26: (10, 16), 30: (12, 18), 54: (12, 18, 24), 84: (12, 18, 24, 30)}
+
+
+def _acsr(name: str, kcmil: float, aluminium: int, steel: int, aluminium_wire: float,
+          steel_wire: float, diameter: float, mass: float, rts: float) -> Conductor:
+    """An ACSR entry from the ASTM B232 table in its own units: wire and overall diameters
+    [in], mass [lb/1000 ft], rated breaking strength [lbf]."""
+    return Conductor(name, diameter * _INCH, mass * _LB_PER_KFT, rts * _LBF,
+                     _layers(_CORES[steel], steel_wire * _INCH, _ALUMINIUM[aluminium],
+                             aluminium_wire * _INCH),
+                     f"ACSR {name.capitalize()} {kcmil:g} kcmil {aluminium}/{steel}; {_TABLE}")
+
+
 CONDUCTORS: dict[str, Conductor] = {
+    "linnet": _acsr("linnet", 336.4, 26, 7, 0.1137, 0.0884, 0.720, 463.0, 14100.0),
+    "hawk": _acsr("hawk", 477.0, 26, 7, 0.1355, 0.1054, 0.858, 656.0, 19500.0),
+    "grosbeak": _acsr("grosbeak", 636.0, 26, 7, 0.1564, 0.1216, 0.990, 874.0, 25000.0),
     "drake": Conductor("drake", 0.02814, 1.628, 140.0e3,
                        _layers((1, 6), 3.45e-3, (10, 16), 4.44e-3),
                        f"ACSR Drake 795 kcmil 26/7; {_TABLE}"),
+    "condor": _acsr("condor", 795.0, 54, 7, 0.1214, 0.1214, 1.093, 1023.0, 28200.0),
+    "cardinal": _acsr("cardinal", 954.0, 54, 7, 0.1329, 0.1329, 1.196, 1229.0, 33800.0),
+    "falcon": _acsr("falcon", 1590.0, 54, 19, 0.1716, 0.1030, 1.545, 2044.0, 54500.0),
+    "bluebird": _acsr("bluebird", 2156.0, 84, 19, 0.1602, 0.0961, 1.762, 2511.0, 60300.0),
 }
-"""The catalog (``conductor: {catalog: drake}`` in a line file). Its stranding gives
-``EI_min`` = 43.9 N m², ``EI_max`` = 1598 N m² and ``EA`` = 4.08e7 N (tested).
-More conductors join it with their sources checked."""
+"""The catalog (``conductor: {catalog: drake}`` in a line file), common ACSR from 336.4 to
+2156 kcmil. Drake keeps the rounded SI values of the issue that set it (RTS 140 kN; the
+table's 31,200 lbf is 138.8 kN). Drake's stranding gives ``EI_min`` = 43.9 N m², ``EI_max``
+= 1598 N m² and ``EA`` = 4.08e7 N; every entry's stranding reproduces its published
+diameter to 0.2 % and its mass to within the lay's 1–3 % (tested)."""
 
 
 def conductor(name: str) -> Conductor:
