@@ -59,6 +59,12 @@ def test_the_tension_parameter_of_a_real_span_is_in_the_thousands() -> None:
     assert tension_parameter(drake(44.0, 300.0, 0.2)) == pytest.approx(5351.0, rel=1e-3)
 
 
+def _wire_mass(c) -> float:
+    """The mass per length of a conductor's wires laid straight [kg/m]: aluminium 2703,
+    steel 7780 kg/m³."""
+    return sum(layer.area * (2703.0 if layer.modulus < 1e11 else 7780.0) for layer in c.layers)
+
+
 @pytest.mark.parametrize("name", sorted(CONDUCTORS))
 def test_every_catalog_stranding_gives_its_published_diameter_and_mass(name) -> None:
     """Each entry's wires (the ASTM B232 stranding) make its published diameter to 0.2 %
@@ -66,7 +72,7 @@ def test_every_catalog_stranding_gives_its_published_diameter_and_mass(name) -> 
     in a wire diameter, the diameter or the mass shows; the outer wires are aluminium."""
     c = CONDUCTORS[name]
     assert c.stranded_diameter == pytest.approx(c.diameter, rel=2e-3)
-    wires = sum(layer.area * (2703.0 if layer.modulus < 1e11 else 7780.0) for layer in c.layers)
+    wires = _wire_mass(c)
     assert 0.97 < wires / c.mass < 0.99
     assert c.outer_modulus == E_ALUMINIUM and c.ei_min < c.ei_max
     assert line_from_dict({"conductor": {"catalog": name.upper()}, "span": 300.0,
@@ -82,7 +88,7 @@ def test_drakes_stranding_gives_its_published_sizes_and_stiffness_range() -> Non
     assert c.ei_max == pytest.approx(1600.0, rel=0.01)
     assert c.ea == pytest.approx(3.9e7, rel=0.06)
     # the wires' mass (aluminium 2703, steel 7780 kg/m³) is the published mass less the lay
-    wires = sum(layer.area * (2703.0 if layer.modulus < 1e11 else 7780.0) for layer in c.layers)
+    wires = _wire_mass(c)
     assert 0.97 < wires / c.mass < 1.0
 
 
