@@ -5,7 +5,11 @@ the same modes, its batched integrator, and its multiple-scales slow flow.
 - :mod:`~vivgym.physics.multimode.equations` — the ROM (parameters, linear and cubic terms,
   energy);
 - :mod:`~vivgym.physics.multimode.lawson` — the batched Lawson-RK4 integrator;
-- :mod:`~vivgym.physics.multimode.slowflow` — the slow flow and its steady states.
+- :mod:`~vivgym.physics.multimode.slowflow` — the slow flow;
+- :mod:`~vivgym.physics.multimode.steady` — its steady states: relative equilibria, and
+  settling from a seed;
+- :mod:`~vivgym.physics.multimode.orbit` — its relative periodic orbits (two modes
+  beating).
 
 For ``K = 1`` each reduces to the single-mode model of :mod:`vivgym.physics.rom` and
 :mod:`vivgym.physics.slowflow` (tested to round-off).

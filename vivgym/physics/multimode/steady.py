@@ -9,9 +9,11 @@ Its stability is that of the flow in the frame rotating with ``ν``: the eigenva
 :func:`steady_state` starts from a given state (a sweep's previous point: the branch is
 followed while it exists and is stable, the hysteresis) or from a seed: the flow is
 integrated (Dormand–Prince 5(4)) until the wake has saturated and the cable's response is
-built up, then polished. When no stable relative equilibrium is near the trajectory (two
-modes beating, say), it integrates on and reports the envelope of the last window, with
-``steady = False``.
+built up, then polished. When no stable relative equilibrium is near the trajectory, the
+modes vibrate at their own frequencies: two beating modes make a relative periodic orbit,
+found by Newton on the period map (:mod:`~vivgym.physics.multimode.orbit`) and taken once
+the trajectory reaches it; otherwise it integrates on, window by window, until the modes'
+peaks stop changing (``steady``) or the time runs out.
 """
 
 from __future__ import annotations
@@ -19,6 +21,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numba
 import numpy as np
@@ -30,6 +33,9 @@ from vivgym.physics.multimode.slowflow import (
     slow_jacobian,
     slow_rhs,
 )
+
+if TYPE_CHECKING:
+    from vivgym.physics.multimode.orbit import RelativePeriodicOrbit
 
 __all__ = ["SteadyState", "envelope", "phase_rates", "relative_equilibrium", "settle",
            "single_mode_states", "steady_state"]
@@ -65,7 +71,8 @@ def _modulus(x: complex) -> float:
 def _integrate(z: NDArray, args: tuple, duration: float, h: float, rtol: float,
                peak: NDArray) -> tuple[NDArray, float]:
     """Dormand–Prince 5(4) from ``z`` over ``duration``; returns the end state and the last
-    step, and raises ``peak[i]`` to the largest ``|z_i|`` met at the steps.
+    step, and raises ``peak[i]`` to the largest ``|z_i|`` met at the steps. With ``rtol``
+    zero, a fixed-step march: ``duration/h`` (a whole number) steps of ``h``, none rejected.
 
     A step whose error estimate is not finite (it overflowed, or a stage passed ~1e154,
     where ``|z|`` overflows) is rejected and the step cut fivefold; a state that is not
@@ -86,7 +93,7 @@ def _integrate(z: NDArray, args: tuple, duration: float, h: float, rtol: float,
             raise RuntimeError("slow flow: the integration step is not positive or fell "
                                "below 1e-12 of the duration (a flow that blows up, or a "
                                "bad first step)")
-        last = h >= duration - t
+        last = h >= duration - t if rtol > 0.0 else 1.5 * h > duration - t  # no sliver
         if last:
             h = duration - t
         for s in range(1, 7):
@@ -97,7 +104,7 @@ def _integrate(z: NDArray, args: tuple, duration: float, h: float, rtol: float,
                 stage[i] = acc
             _flow(stage, args, k[s], scratch)
         err = 0.0
-        for i in range(d):
+        for i in range(d if rtol > 0.0 else 0):
             e = 0j
             for r in range(7):
                 e += _E[r] * k[r, i]
@@ -111,10 +118,11 @@ def _integrate(z: NDArray, args: tuple, duration: float, h: float, rtol: float,
             k[0] = k[6]
             for i in range(d):
                 peak[i] = max(peak[i], _modulus(z[i]))
-        if err <= 1e30:
-            h *= min(4.0, max(0.2, 0.9 * (1.0 / max(err, 1e-10)) ** 0.2))
-        else:  # overflowed, or NaN
-            h *= 0.2
+        if rtol > 0.0:  # else a fixed step
+            if err <= 1e30:
+                h *= min(4.0, max(0.2, 0.9 * (1.0 / max(err, 1e-10)) ** 0.2))
+            else:  # overflowed, or NaN
+                h *= 0.2
     return z, h
 
 
@@ -352,7 +360,9 @@ def steady_state(model: SlowFlowModel, z0: NDArray, *, follow: bool = False,
         Relative change of the modal amplitudes' peaks between two windows of two decay
         times below which a multi-frequency state counts as steady; its amplitudes are then
         the last window's peaks (modes at their own frequencies beat: the instantaneous
-        ``|A_j|`` swing within a window, their peaks do not).
+        ``|A_j|`` swing within a window, their peaks do not). Two beating modes are
+        instead taken on their relative periodic orbit, with its peaks over a period, once
+        a window's two largest cable modes are within 15 % of it (:data:`_ORBIT_TRIES`).
     retune : callable, optional
         ``retune(model, state)`` after each window of the integration whose peaks are
         within 10 % of the last window's (``state``: the window's peaks as a multi-frequency
@@ -375,6 +385,7 @@ def steady_state(model: SlowFlowModel, z0: NDArray, *, follow: bool = False,
             return SteadyState(root[:K], root[K:], nu, True, True, 0.0)
     t, h = 0.0, None
     window = 2.0 / decay
+    orbit_tries, candidate = 0, None
     previous = np.abs(z)
     peak = np.abs(z)
     while t < max_time:
@@ -386,6 +397,17 @@ def steady_state(model: SlowFlowModel, z0: NDArray, *, follow: bool = False,
             if ok and stable:
                 return SteadyState(root[:K], root[K:], nu, True, True, t)
         change = np.linalg.norm(peak - previous) / max(np.linalg.norm(peak), 1e-300)
+        if change <= 0.1:  # a relative periodic orbit near: sought, then confirmed
+            if (candidate is None and orbit_tries < _ORBIT_TRIES  # by the trajectory
+                    and change <= _ORBIT_CHANGE * 0.5 ** orbit_tries):
+                orbit_tries += 1
+                candidate = _orbit_candidate(model, z)
+            if candidate is not None and _same_pair(candidate[1].peak, peak, K):
+                found, model = _orbit_state(*candidate, model, t, retune)
+                args = model.arrays()
+                if found is not None:
+                    return found
+                candidate = None
         # retuned once the transient is over (within 10 % of the last window)
         same = (retune is None or change > 0.1
                 or (new := retune(model, _peaks(z, peak, args, t, False))) is model)
@@ -399,6 +421,62 @@ def steady_state(model: SlowFlowModel, z0: NDArray, *, follow: bool = False,
 
 _NEWTON_TRIES = 4
 """Newton attempts per window of :func:`steady_state`'s integration."""
+_ORBIT_TRIES = 3
+"""Attempts at a relative periodic orbit per :func:`steady_state`, at the first windows
+within 10 % of the last; an orbit found is the steady state once a window's two largest
+cable modes are its own, within 15 % (:func:`_same_pair`)."""
+_ORBIT_CHANGE = 0.05
+"""Largest change between windows at which an orbit is first sought; it halves with each
+attempt that finds none."""
+_ORBIT_PERIODS = 1.0 / 12.0
+"""Longest beat period, in windows, for which an orbit is sought: Newton costs some 30
+periods of integration, which must be well under the windows it saves."""
+_ORBIT_RETUNES = 8
+"""Most retunings (``retune``) of a relative periodic orbit before it counts as steady."""
+
+
+def _same_pair(orbit: NDArray, window: NDArray, K: int) -> bool:
+    """Whether the two largest cable modes of an orbit's peaks are the window's, each within
+    15 % of it (the window's smaller modes may still be decaying from the start)."""
+    pair = np.argsort(orbit[:K])[::-1][:2]
+    return (set(pair) == set(np.argsort(window[:K])[::-1][:2])
+            and bool(np.all(np.abs(window[pair] - orbit[pair]) <= 0.15 * orbit[pair])))
+
+
+def _orbit_candidate(model: SlowFlowModel, z: NDArray
+                     ) -> tuple[SlowFlowModel, RelativePeriodicOrbit] | None:
+    """The stable relative periodic orbit that Newton reaches from ``z``
+    (:mod:`~vivgym.physics.multimode.orbit`), with its model; ``None`` when there is none, or
+    the beat is too slow to be worth it (:data:`_ORBIT_PERIODS`)."""
+    from vivgym.physics.multimode.orbit import beat, relative_periodic_orbit  # builds on this
+
+    guess = beat(model, z, longest=_ORBIT_PERIODS * 2.0 / model.slowest_decay_rate)
+    orbit = None if guess is None else relative_periodic_orbit(model, z, *guess)
+    return None if orbit is None or not orbit.stable else (model, orbit)
+
+
+def _orbit_state(at: SlowFlowModel, orbit: RelativePeriodicOrbit, model: SlowFlowModel,
+                 t: float, retune: Callable[[SlowFlowModel, SteadyState], SlowFlowModel] | None
+                 ) -> tuple[SteadyState | None, SlowFlowModel]:
+    """The steady state of :func:`steady_state` on ``orbit`` (of the model ``at``), found
+    again on ``model`` and after each ``retune`` that changes the model, and stable there;
+    ``None`` when it is lost. Also the model to go on with."""
+    from vivgym.physics.multimode.orbit import floquet, relative_periodic_orbit
+
+    fresh = True  # the multipliers computed at the orbit
+    for _ in range(_ORBIT_RETUNES):
+        if model is not at:
+            orbit = relative_periodic_orbit(model, orbit.z, orbit.period, orbit.turn,
+                                            near=orbit)
+            if orbit is None:
+                return None, model
+            at, fresh = model, False
+        state = _peaks(orbit.z, orbit.peak, model.arrays(), t, True)
+        model = model if retune is None else retune(model, state)
+        if model is at:
+            stable = (orbit if fresh else floquet(model, orbit)).stable
+            return (state if stable else None), model
+    return None, model
 
 
 def _peaks(z: NDArray, peak: NDArray, args: tuple, t: float, steady: bool) -> SteadyState:
