@@ -49,16 +49,25 @@ def test_the_orbit_comes_back_turned_after_a_period(beating, orbit) -> None:
     assert 150.0 < orbit.period < 300.0  # 2π over the two modes' detunings apart (0.03)
 
 
-def test_the_flow_stays_on_the_stable_orbit(beating, orbit) -> None:
-    # its multipliers decay slowly (the cable's damping over a period); ten decay times of
-    # the adaptive flow from it end on its peaks
+def test_the_flow_stays_on_the_stable_orbit_and_returns_to_it(beating, orbit) -> None:
+    # the adaptive flow from the orbit ends on its peaks after ten decay times; from the
+    # orbit with its second mode 5 % up, it comes back (the slow multipliers, about 0.998 a
+    # period, are the cable's damping)
     flow, _, _ = beating
+    K = flow.modes
     assert orbit.stable
     assert 0.99 < np.max(np.abs(orbit.multipliers)) < 1.0
-    z, h = settle(flow, orbit.z, 10.0 / flow.slowest_decay_rate, rtol=1e-7)
-    peak = np.zeros(len(z))
-    settle(flow, z, 3.0 * orbit.period, h, peak, rtol=1e-7)
-    assert np.max(np.abs(peak - orbit.peak)) <= 1e-4 * np.max(orbit.peak)
+
+    def gap(z0, decays):
+        z, h = settle(flow, z0, decays / flow.slowest_decay_rate, rtol=1e-7)
+        peak = np.zeros(len(z))
+        settle(flow, z, 3.0 * orbit.period, h, peak, rtol=1e-7)
+        return np.max(np.abs(peak[:K] - orbit.peak[:K])) / np.max(orbit.peak[:K])
+
+    assert gap(orbit.z, 10.0) <= 1e-4
+    pushed = orbit.z.copy()
+    pushed[3] *= 1.05
+    assert gap(pushed, 10.0) < 0.3 * gap(pushed, 0.5)
 
 
 def test_steady_state_from_the_seed_ends_on_the_orbit(beating, orbit) -> None:
@@ -101,20 +110,21 @@ def test_a_single_frequency_state_does_not_beat() -> None:
 
 
 def test_the_fixed_step_march_takes_whole_steps(beating) -> None:
-    # rtol 0: duration/h steps of h, none rejected or cut to a sliver; 7 steps of 0.1 at once
-    # are 7 single steps (the step's arithmetic is the same), not 6
+    # rtol 0: duration/h steps of h, none rejected and none cut to a sliver (after six steps
+    # of 0.1, 0.1 + 9e-17 is left); 7 steps of 0.1 at once are 7 single steps
     from vivgym.physics.multimode.steady import _integrate
 
     flow, _, z = beating
     args = flow.arrays()
     peak = np.zeros(len(z))
-    whole, _ = _integrate(z.copy(), args, 7 * 0.1, 0.1, 0.0, peak)
-    single = z.copy()
+    whole, last = _integrate(z.copy(), args, 7 * 0.1, 0.1, 0.0, peak)
+    assert abs(last - 0.1) < 1e-12
+    single, highest = z.copy(), np.zeros(len(z))  # the peaks are met at the steps
     for _ in range(7):
-        single, _ = _integrate(single, args, 0.1, 0.1, 0.0, np.zeros(len(z)))
+        single, step = _integrate(single, args, 0.1, 0.1, 0.0, np.zeros(len(z)))
+        assert step == 0.1
+        highest = np.maximum(highest, np.abs(single))
     assert np.max(np.abs(whole - single)) <= 1e-15 * np.max(np.abs(z))
-    six = z.copy()
-    for _ in range(6):
-        six, _ = _integrate(six, args, 0.1, 0.1, 0.0, np.zeros(len(z)))
-    assert np.max(np.abs(whole - six)) > 1e-9 * np.max(np.abs(z))  # not a step short
-    assert np.all(peak >= np.abs(whole) - 1e-15)
+    assert np.max(np.abs(peak - highest)) <= 1e-15 * np.max(np.abs(z))
+    with pytest.raises(ValueError, match="rtol"):
+        settle(flow, z, 1.0, rtol=0.0)

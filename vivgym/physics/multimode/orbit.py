@@ -7,7 +7,7 @@ When two cable modes ``j``, ``k`` share the wake, each vibrating at its own freq
 attracts only weakly: its slow Floquet multipliers are ``1 − O(ζ ω T)``, about 0.998 a period
 on a bare Drake span at 1 m/s, so integrating onto it takes tens of decay times, and a
 window-to-window settling test stops it a percent or two short. Newton on the period map
-reaches it in a few periods.
+reaches it in a few dozen periods of integration.
 
 Newton–Picard (Lust & Roose): Newton on the cable's ``A(0)``, ``T`` and ``θ`` (``2K + 2`` real
 unknowns, the map's derivative in ``A(0)`` by finite differences, one march a column), the
@@ -55,16 +55,20 @@ class RelativePeriodicOrbit:
     peak : ndarray, shape (2K,)
         Largest ``|A_j|``, ``|B_j|`` over a period.
     multipliers : ndarray, complex
-        The cable's Floquet multipliers (of ``∂A(T)/∂A(0) e^{−iθ}``), the two neutral ones
-        (phase and time origin) removed: at the orbit, or for an orbit found from ``near``
-        (:func:`relative_periodic_orbit`) from the last derivative Newton used
-        (:func:`floquet` computes them at the orbit).
-    stable : bool
-        Every multiplier within ``1 + 1e-3`` (the slowest decay is ``1 − O(10⁻³)`` a period;
-        a growth below ``1e-3`` a period is below what a settling test resolves).
+        The Floquet multipliers (of the monodromy ``∂z(T)/∂z(0) e^{−iθ}``), the two neutral
+        ones (phase and time origin) removed; empty unless ``exact``.
+    stable : bool or None
+        The two neutral multipliers within :data:`_NEUTRAL` of 1 and every other within
+        ``1 +`` :data:`_GROWTH` (the slowest decay is ``1 − O(10⁻³)`` a period); ``None``
+        unless ``exact``.
     derivative : ndarray, shape (2K, 2K)
-        Derivative of the residual ``A(T) e^{−iθ} − A(0)`` in ``(Re A(0), Im A(0))``, that of
-        the multipliers (the monodromy less the identity).
+        Derivative of the residual ``A(T) e^{−iθ} − A(0)`` in ``(Re A(0), Im A(0))``, the
+        wake's start held: Newton's last, or (``exact``) the monodromy's block at the orbit.
+    exact : bool
+        The multipliers were computed, from the monodromy at the orbit (:func:`floquet`).
+        ``derivative`` plus the identity would not do: it leaves out the wake's response to
+        a change of the cable's start, which moves the neutral multipliers by up to 4e-3
+        (1 m/s, bare Drake), more than the slowest decay.
     steps : int
         Steps of the march over a period.
     """
@@ -74,9 +78,10 @@ class RelativePeriodicOrbit:
     turn: float
     peak: NDArray[np.float64]
     multipliers: NDArray[np.complex128]
-    stable: bool
+    stable: bool | None
     derivative: NDArray[np.float64]
     steps: int
+    exact: bool
 
 
 def _march(z: NDArray, args: tuple, h: float, steps: int, peak: NDArray) -> NDArray:
@@ -137,26 +142,27 @@ def beat(model: SlowFlowModel, z: NDArray, longest: float = math.inf
 
 def relative_periodic_orbit(model: SlowFlowModel, z: NDArray, period: float, turn: float,
                             *, near: RelativePeriodicOrbit | None = None,
-                            iterations: int = 30, tol: float = 1e-7
+                            exact: bool = True, iterations: int = 30, tol: float = 1e-7
                             ) -> RelativePeriodicOrbit | None:
     """Newton–Picard (module docstring) from ``z = (A, B)`` with the guesses ``period`` and
     ``turn``, or from ``near``, an orbit of a nearby model (a damping retuned, say); ``None``
     unless it converges (relative step in ``A`` and change of ``B`` below ``tol``) within
     ``iterations``.
 
-    The map's derivative is computed at the start (or taken from ``near``) and again only
-    when an iteration has not cut the residual by :data:`_REFRESH` (a chord method: the
-    Picard half converges linearly anyway), and, unless from ``near``, once more at the
-    orbit, for its multipliers (else they are those of the last derivative). It gives up
-    once the residual has fallen by less than 10 % in two iterations running or has grown
-    tenfold, or when a fourth derivative would be needed: the state is not near such an
-    orbit (three modes beating, say)."""
+    The map's derivative in ``A(0)`` is computed at the start (or taken from ``near``) and
+    again only when an iteration has not cut the residual by :data:`_REFRESH` (a chord
+    method: the Picard half converges linearly anyway). A step moves ``A`` by at most 30 %
+    and ``T`` by at most 10 %. Newton gives up once the residual has fallen by less than
+    10 % in two iterations running or has grown tenfold, or when a fourth derivative would
+    be needed: the state is not near such an orbit (three modes beating, say). With
+    ``exact``, the whole monodromy is then computed at the orbit, for its multipliers (one
+    march for each real entry of ``z``); else they are left for :func:`floquet`."""
     args = model.arrays()
     if near is not None:
         z, period, turn = near.z, near.period, near.turn
     z = np.array(z, dtype=np.complex128)
     K = model.modes
-    if not (np.all(np.isfinite(z)) and period > 0.0 and np.any(z[:K] != 0.0)):
+    if not (np.all(np.isfinite(z)) and 0.0 < period < math.inf and np.any(z[:K] != 0.0)):
         return None
     ref = z[:K].copy()
     rate = np.empty_like(z)
@@ -198,8 +204,10 @@ def relative_periodic_orbit(model: SlowFlowModel, z: NDArray, period: float, tur
         except np.linalg.LinAlgError:
             return None
         big = float(np.max(np.abs(delta[:n])))
-        if big > 0.3 * scale:  # damped far from the orbit
-            delta *= 0.3 * scale / big
+        damp = min(1.0, 0.3 * scale / max(big, 1e-300), 0.1 * period / max(abs(delta[n]), 1e-300))
+        if damp < 1.0:  # far from the orbit: at most 30 % of |A| and 10 % of T a step
+            delta *= damp
+            big *= damp
         wake = end[K:] * rotate
         moved = float(np.linalg.norm(wake - z[K:])) / max(float(np.linalg.norm(wake)), 1e-300)
         z[:K] += _complex(delta[:n])
@@ -209,48 +217,65 @@ def relative_periodic_orbit(model: SlowFlowModel, z: NDArray, period: float, tur
         if not period > 0.0:
             return None
         if big <= tol * scale and moved <= tol:
-            return _orbit(model, z, period, turn, steps, None if near is None else jac[:n, :n])
+            return _orbit(model, z, period, turn, steps, jac[:n, :n], exact)
     return None
 
 
 def _derivative(jac: NDArray, z: NDArray, args: tuple, h: float, steps: int,
-                rotate: complex, residual: NDArray) -> None:
-    """``jac[:2K, :2K]``: the derivative of the residual ``A(T) e^{−iθ} − A(0)`` in ``A(0)``
-    (real and imaginary parts), by forward differences of the march."""
-    K = len(z) // 2
-    eps = 1e-7 * float(np.linalg.norm(z[:K]))
-    for c in range(2 * K):
+                rotate: complex, residual: NDArray, entries: int | None = None) -> None:
+    """``jac[:2m, :2m]``: the derivative of the residual ``z(T) e^{−iθ} − z(0)`` of the
+    first ``m = entries`` entries of ``z`` (default ``K``: the cable's ``A``) in their start
+    (real parts, then imaginary), by forward differences of the march."""
+    m = len(z) // 2 if entries is None else entries
+    eps = 1e-7 * float(np.linalg.norm(z[:m]))
+    for c in range(2 * m):
         start = z.copy()
-        start[c % K] += eps if c < K else 1j * eps
-        _march(start, args, h, steps, np.zeros(2 * K))
-        jac[:2 * K, c] = (_real(start[:K] * rotate - z[:K]) - residual) / eps
+        start[c % m] += eps if c < m else 1j * eps
+        _march(start, args, h, steps, np.zeros(len(z)))
+        jac[:2 * m, c] = (_real(start[:m] * rotate - z[:m]) - residual) / eps
         jac[c, c] -= 1.0
 
 
 def _orbit(model: SlowFlowModel, z: NDArray, period: float, turn: float, steps: int,
-           derivative: NDArray | None) -> RelativePeriodicOrbit:
-    """The orbit from its converged start: peaks over a period, and the residual's
-    ``derivative`` in ``A(0)`` (computed at the orbit when not given) with the
-    multipliers."""
-    K = len(z) // 2
+           derivative: NDArray, exact: bool) -> RelativePeriodicOrbit:
+    """The orbit from its converged start: its peaks over a period, Newton's last
+    ``derivative``, and (``exact``) the monodromy at the orbit, by one march for each real
+    entry of ``z``: its multipliers, its cable block less the identity the derivative."""
+    d = len(z)
+    K = d // 2
     args = model.arrays()
-    peak = np.zeros(len(z))
+    peak = np.zeros(d)
     end = z.copy()
     _march(end, args, period / steps, steps, peak)
-    if derivative is None:
-        jac = np.empty((2 * K + 2, 2 * K + 2))
-        rotate = np.exp(-1j * turn)
-        _derivative(jac, z, args, period / steps, steps, rotate,
-                    _real(end[:K] * rotate - z[:K]))
-        derivative = jac[:2 * K, :2 * K]
-    derivative = derivative.copy()
-    mu = np.linalg.eigvals(derivative + np.eye(2 * K))
-    neutral = np.argsort(np.abs(mu - 1.0))[:2]
-    mu = np.delete(mu, neutral)
-    stable = bool(np.all(np.abs(mu) <= 1.0 + 1e-3))
-    return RelativePeriodicOrbit(z, period, turn, peak, mu, stable, derivative, steps)
+    if not exact:
+        return RelativePeriodicOrbit(z, period, turn, peak, np.empty(0, dtype=complex), None,
+                                     np.array(derivative), steps, False)
+    rotate = np.exp(-1j * turn)
+    jac = np.empty((2 * d, 2 * d))
+    _derivative(jac, z, args, period / steps, steps, rotate, _real(end * rotate - z), d)
+    cable = np.r_[0:K, d:d + K]  # (Re A, Im A) among (Re A, Re B, Im A, Im B)
+    derivative = jac[np.ix_(cable, cable)]
+    if not np.all(np.isfinite(jac)):
+        return RelativePeriodicOrbit(z, period, turn, peak, np.full(2 * d - 2, np.nan),
+                                     False, derivative, steps, True)
+    mu = np.linalg.eigvals(jac + np.eye(2 * d))
+    pair = np.argsort(np.abs(mu - 1.0))[:2]
+    found = bool(np.all(np.abs(mu[pair] - 1.0) <= _NEUTRAL))
+    mu = np.delete(mu, pair)
+    stable = found and bool(np.all(np.abs(mu) <= 1.0 + _GROWTH))
+    return RelativePeriodicOrbit(z, period, turn, peak, mu, stable, derivative, steps, True)
+
+
+_NEUTRAL = 1e-4
+"""How far from 1 the two neutral multipliers (phase and time origin) may lie: the finite
+differences' error; further off, they cannot be told from a slow one."""
+_GROWTH = 1e-4
+"""Largest growth a period of a stable orbit's other multipliers, the same error. A growth
+of 1e-4 a period, over the 12 or more periods of a window, is well below the window test's
+0.5 %."""
 
 
 def floquet(model: SlowFlowModel, orbit: RelativePeriodicOrbit) -> RelativePeriodicOrbit:
     """``orbit`` with its multipliers and stability computed at the orbit."""
-    return _orbit(model, orbit.z, orbit.period, orbit.turn, orbit.steps, None)
+    return _orbit(model, orbit.z, orbit.period, orbit.turn, orbit.steps, orbit.derivative,
+                  True)

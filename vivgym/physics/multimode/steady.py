@@ -315,6 +315,8 @@ def settle(model: SlowFlowModel, z: NDArray, duration: float, h: float | None = 
            peak: NDArray | None = None, rtol: float = SETTLE_RTOL) -> tuple[NDArray, float]:
     """Integrate from ``z`` over ``duration`` (:func:`_integrate`); ``peak``, if given, is
     raised to the largest ``|z_i|`` on the way."""
+    if not rtol > 0.0:  # NaN too (``_integrate`` marches fixed steps at 0)
+        raise ValueError(f"rtol: must be > 0, got {rtol!r}")
     z = np.array(z, dtype=np.complex128)
     h = 0.1 / model.omega_s if h is None else h
     peak = np.zeros(len(z)) if peak is None else peak
@@ -404,10 +406,10 @@ def steady_state(model: SlowFlowModel, z0: NDArray, *, follow: bool = False,
                 candidate = _orbit_candidate(model, z)
             if candidate is not None and _same_pair(candidate[1].peak, peak, K):
                 found, model = _orbit_state(*candidate, model, t, retune)
-                args = model.arrays()
                 if found is not None:
                     return found
-                candidate = None
+                candidate, args, previous = None, model.arrays(), peak
+                continue  # lost: a window more, on the model it ended on
         # retuned once the transient is over (within 10 % of the last window)
         same = (retune is None or change > 0.1
                 or (new := retune(model, _peaks(z, peak, args, t, False))) is model)
@@ -422,12 +424,13 @@ def steady_state(model: SlowFlowModel, z0: NDArray, *, follow: bool = False,
 _NEWTON_TRIES = 4
 """Newton attempts per window of :func:`steady_state`'s integration."""
 _ORBIT_TRIES = 3
-"""Attempts at a relative periodic orbit per :func:`steady_state`, at the first windows
-within 10 % of the last; an orbit found is the steady state once a window's two largest
-cable modes are its own, within 15 % (:func:`_same_pair`)."""
+"""Attempts at a relative periodic orbit per :func:`steady_state`: at the first window
+within :data:`_ORBIT_CHANGE` of the last, then at windows twice, four times as close. An
+orbit found is the steady state once a window's two largest cable modes (that window's or
+a later one's) are its own, within 15 % (:func:`_same_pair`)."""
 _ORBIT_CHANGE = 0.05
 """Largest change between windows at which an orbit is first sought; it halves with each
-attempt that finds none."""
+attempt."""
 _ORBIT_PERIODS = 1.0 / 12.0
 """Longest beat period, in windows, for which an orbit is sought: Newton costs some 30
 periods of integration, which must be well under the windows it saves."""
@@ -445,14 +448,15 @@ def _same_pair(orbit: NDArray, window: NDArray, K: int) -> bool:
 
 def _orbit_candidate(model: SlowFlowModel, z: NDArray
                      ) -> tuple[SlowFlowModel, RelativePeriodicOrbit] | None:
-    """The stable relative periodic orbit that Newton reaches from ``z``
-    (:mod:`~vivgym.physics.multimode.orbit`), with its model; ``None`` when there is none, or
-    the beat is too slow to be worth it (:data:`_ORBIT_PERIODS`)."""
+    """The relative periodic orbit that Newton reaches from ``z``
+    (:mod:`~vivgym.physics.multimode.orbit`), with its model; ``None`` when there is none,
+    or the beat is too slow to be worth it (:data:`_ORBIT_PERIODS`). Its stability is left
+    for :func:`_orbit_state`, once the trajectory has reached it."""
     from vivgym.physics.multimode.orbit import beat, relative_periodic_orbit  # builds on this
 
     guess = beat(model, z, longest=_ORBIT_PERIODS * 2.0 / model.slowest_decay_rate)
-    orbit = None if guess is None else relative_periodic_orbit(model, z, *guess)
-    return None if orbit is None or not orbit.stable else (model, orbit)
+    orbit = None if guess is None else relative_periodic_orbit(model, z, *guess, exact=False)
+    return None if orbit is None else (model, orbit)
 
 
 def _orbit_state(at: SlowFlowModel, orbit: RelativePeriodicOrbit, model: SlowFlowModel,
@@ -463,19 +467,17 @@ def _orbit_state(at: SlowFlowModel, orbit: RelativePeriodicOrbit, model: SlowFlo
     ``None`` when it is lost. Also the model to go on with."""
     from vivgym.physics.multimode.orbit import floquet, relative_periodic_orbit
 
-    fresh = True  # the multipliers computed at the orbit
     for _ in range(_ORBIT_RETUNES):
         if model is not at:
             orbit = relative_periodic_orbit(model, orbit.z, orbit.period, orbit.turn,
-                                            near=orbit)
+                                            near=orbit, exact=False)
             if orbit is None:
                 return None, model
-            at, fresh = model, False
+            at = model
         state = _peaks(orbit.z, orbit.peak, model.arrays(), t, True)
         model = model if retune is None else retune(model, state)
         if model is at:
-            stable = (orbit if fresh else floquet(model, orbit)).stable
-            return (state if stable else None), model
+            return (state if floquet(model, orbit).stable else None), model
     return None, model
 
 
