@@ -101,7 +101,8 @@ def test_the_free_wake_sheds_at_the_strouhal_frequency(drake) -> None:
     assert free_wake_frequency_ratio(0.3) == pytest.approx(1.0 - 0.09 / 16.0)
 
 
-def test_a_coarse_sweep_computes_each_seeded_point_once(drake, monkeypatch) -> None:
+def _count_solves(monkeypatch) -> list[tuple[float, bool]]:
+    """The ``(wind, follow)`` of each point a sweep solves, as the sweep runs."""
     import vivgym.lines.continuation as continuation
 
     calls: list[tuple[float, bool]] = []
@@ -112,12 +113,45 @@ def test_a_coarse_sweep_computes_each_seeded_point_once(drake, monkeypatch) -> N
         return settled(line, wind, *args, **kwargs)
 
     monkeypatch.setattr(continuation, "settled_response", counted)
+    return calls
+
+
+def test_a_coarse_sweep_computes_each_seeded_point_once(drake, monkeypatch) -> None:
+    calls = _count_solves(monkeypatch)
     winds = [5.0, 5.5, 6.0]  # 0.5 m/s apart: the 3-mode bands share no mode
     seeded: dict = {}
     up = slowflow_sweep(drake, winds, 3, seeded=seeded)
     down = slowflow_sweep(drake, winds[::-1], 3, seeded=seeded)[::-1]
     assert calls == [(u, False) for u in winds]  # the falling sweep reused all three
     assert [r.y_max_m for r in up] == [r.y_max_m for r in down]
+
+
+def test_a_sweep_follows_only_a_band_moved_by_one_mode(drake, monkeypatch) -> None:
+    # one mode is 0.03 m/s here: 5.0 -> 5.03 moves the lock-in mode by one (162 -> 163),
+    # 5.03 -> 5.09 by two, so the 3-mode bands share one mode and the point starts anew
+    assert [lock_in(drake, u)["mode"] for u in (5.0, 5.03, 5.09)] == [162, 163, 165]
+    calls = _count_solves(monkeypatch)
+    out = slowflow_sweep(drake, [5.0, 5.03, 5.09], 3)
+    assert calls == [(5.0, False), (5.03, True), (5.09, False)]
+    assert all(abs(r.dominant_mode - lock_in(drake, r.model.wind_speed)["mode"]) <= 1
+               and r.y_max_m > 0.03 * drake.diameter for r in out)
+
+
+def test_bands_follow_when_all_but_one_mode_is_shared() -> None:
+    from vivgym.lines.continuation import _follows
+
+    band = np.arange(118, 127)
+    assert _follows(band, band) and _follows(band, band - 1) and _follows(band, band + 1)
+    assert not _follows(band, band - 2)  # seven of nine shared
+    assert not _follows(band, band - 8)  # one shared: carried over, the cable came to rest
+    assert not _follows(band, None)
+    assert _follows(np.array([5]), np.array([5])) and not _follows(np.array([5]), np.array([6]))
+
+
+def test_steady_state_refuses_the_state_at_rest(drake) -> None:
+    flow = line_slow_flow(line_model(drake, 5.0, 3))
+    with pytest.raises(ValueError, match="z0"):
+        steady_state(flow, np.zeros(6, dtype=complex))
 
 
 def test_seeded_points_are_the_same_in_parallel(drake) -> None:

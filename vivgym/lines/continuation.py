@@ -6,7 +6,8 @@ mode (a mode new to the band starts at rest), is polished by Newton
 (:func:`vivgym.physics.multimode.steady.relative_equilibrium`); where the branch has ended,
 the flow is integrated from it to the state it jumps to. Sweeping up and down therefore traces
 both sides of the hysteresis. The first point starts from the seed of
-:mod:`vivgym.lines.simulate`.
+:mod:`vivgym.lines.simulate`, and so does every point whose band moved by more than one mode
+(a coarse step) or no longer holds the last state's largest mode.
 """
 
 from __future__ import annotations
@@ -40,10 +41,23 @@ def carry_over(state: NDArray, modes_from: NDArray, modes_to: NDArray) -> NDArra
 
 
 def _follows(band: NDArray, previous: NDArray | None) -> bool:
-    """Whether a sweep's point on modes ``band`` continues from the last point's modes
-    ``previous`` (``None`` at the first point): they share a mode. Otherwise it starts from
-    the seed."""
-    return previous is not None and bool(np.intersect1d(band, previous).size)
+    """Whether a sweep's point on modes ``band`` may continue from the last point's modes
+    ``previous`` (``None`` at the first point): the band moved by at most one mode (all
+    its modes but one shared; the same mode for ``K = 1``), so that the shedding frequency
+    moved by about a mode spacing or less. Otherwise it starts from the seed: a state carried
+    over to a band that moved further would keep only its edge modes, which is no branch
+    (bands that shared one mode of nine gave the cable at rest)."""
+    if previous is None:
+        return False
+    return int(np.intersect1d(band, previous).size) >= max(len(band) - 1, 1)
+
+
+def _held(state: NDArray | None, band: NDArray | None) -> int | None:
+    """The largest cable mode of a sweep's last ``state`` on the modes ``band`` (``None``
+    before the first point)."""
+    if state is None or band is None:
+        return None
+    return int(band[int(np.argmax(np.abs(state[:len(band)])))])
 
 
 def _starts_anew(line: Line, winds: NDArray, modes: int) -> list[float]:
@@ -87,12 +101,13 @@ def slowflow_sweep(line: Line, winds: NDArray, modes: int = 7, decays: float = 4
     each started from the previous one (module docstring); where no stable branch is found,
     at most ``decays`` decay times are integrated (the state reported as not steady).
 
-    A point whose band shares no mode with the last one's starts from the seed; ``seeded``
-    keeps those results by wind speed, so that a falling sweep given the rising sweep's
-    dictionary reuses them (they do not depend on the direction). Steps of less than the
-    wind that moves the shedding frequency by one mode (``D f_1/St``, 0.03 m/s on a 300 m
-    Drake span) follow a branch through the hysteresis; coarser ones start anew at each
-    point. ``report(i, U)``, if given, is called before each point.
+    A point starts from the seed unless its band moved by at most one mode from the last
+    one's and still holds the last state's largest mode (:func:`_follows`); ``seeded``
+    keeps the results from the seed by wind speed, so that a falling sweep given the rising
+    sweep's dictionary reuses them (they do not depend on the direction). Steps of less
+    than the wind that moves the shedding frequency by one mode (``D f_1/St``, 0.03 m/s on
+    a 300 m Drake span) follow a branch through the hysteresis; coarser ones start anew at
+    each point. ``report(i, U)``, if given, is called before each point.
     """
     seeded = {} if seeded is None else seeded
     out: list[LineResponse] = []
@@ -103,7 +118,7 @@ def slowflow_sweep(line: Line, winds: NDArray, modes: int = 7, decays: float = 4
         if report is not None:
             report(i, float(u))
         new_modes = band_modes(line, float(u), modes)
-        if not _follows(new_modes, previous_modes):
+        if not (_follows(new_modes, previous_modes) and _held(state, previous_modes) in new_modes):
             if float(u) not in seeded:
                 seeded[float(u)] = settled_response(line, float(u), modes, decays=decays,
                                                     numbers=new_modes)

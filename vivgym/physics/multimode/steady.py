@@ -353,7 +353,8 @@ def steady_state(model: SlowFlowModel, z0: NDArray, *, follow: bool = False,
     model : SlowFlowModel
         The flow.
     z0 : ndarray, shape (2K,), complex
-        Start: a seed, or (``follow``) the previous state of a sweep.
+        Start: a seed, or (``follow``) the previous state of a sweep; not all zero when the
+        wake is on (``ValueError``: the flow would stay at rest and call it steady).
     follow : bool
         Try Newton from ``z0`` first (a branch followed through a sweep).
     max_time : float, optional
@@ -376,6 +377,10 @@ def steady_state(model: SlowFlowModel, z0: NDArray, *, follow: bool = False,
     decay = model.slowest_decay_rate
     max_time = 200.0 / decay if max_time is None else float(max_time)
     z = np.asarray(z0, dtype=np.complex128)
+    if model.wake and not np.any(z != 0.0):
+        raise ValueError("z0: all zero, the cable at rest with no wake, a state the flow "
+                         "never leaves though any disturbance grows from it; start from a "
+                         "seed (a small wake)")
     if follow:
         root, nu, ok, stable = relative_equilibrium(model, z)
         if ok and stable:
