@@ -309,3 +309,26 @@ def test_a_band_over_the_branch_width_moves_the_clamp_as_the_reflected_wave() ->
     assert out[7][1] < 0.2 * reflected
     assert out[11][1] == pytest.approx(reflected, rel=0.2)
     assert out[11][0] < 0.02 * out[7][0]
+
+
+def test_a_state_at_the_band_edge_is_flagged(tmp_path, capsys: pytest.CaptureFixture[str]
+                                             ) -> None:
+    # Hawk at 400 m and 25 % RTS, 4 m/s (lock-in mode 197): from rest the 7-mode band
+    # 194-200 ends with its two edge modes moving and the five inside it at rest, a tenth
+    # of the energy balance; 11 modes lock in mode 197 near the energy balance
+    path = tmp_path / "hawk.yaml"
+    path.write_text("conductor: {catalog: hawk}\nspan: 400.0\ntension: {fraction_rts: 0.25}\n"
+                    "wind: {speed: 4.0}\n")
+    main(["line", "simulate", str(path), "--json"])
+    captured = capsys.readouterr()
+    narrow = json.loads(captured.out)
+    assert narrow["band_edge"] and narrow["dominant_mode"] in (194, 200)
+    assert "at 4 m/s the largest mode is at an edge of the 7-mode band" in captured.err
+    main(["line", "simulate", str(path), "--modes", "11", "--json"])
+    captured = capsys.readouterr()
+    wide = json.loads(captured.out)
+    assert not wide["band_edge"] and wide["dominant_mode"] == 197 and not captured.err
+    main(["line", "ebm", str(path), "--json"])
+    ebm = json.loads(capsys.readouterr().out)
+    assert narrow["y_max_m"] < 0.2 * ebm["y_max_m"]
+    assert wide["y_max_m"] == pytest.approx(ebm["y_max_m"], rel=0.1)

@@ -82,6 +82,8 @@ def _simulate(args: argparse.Namespace) -> int:
     line = _line(args)
     with notice_if_slow("vivgym line simulate"):
         result = simulate_line(line, modes=args.modes, backend=args.backend)
+    if result["band_edge"]:
+        _warn_band_edge("vivgym line simulate", [line.wind_speed], len(result["modes"]))
     if args.json:
         print_json(result, indent=2)
         return 0
@@ -96,6 +98,14 @@ def _simulate(args: argparse.Namespace) -> int:
           + ("" if result["steady"] else " (NOT steady: the response still changes; see "
              "docs/lines.md §8)"))
     return 0
+
+
+def _warn_band_edge(command: str, winds: list[float], modes: int) -> None:
+    """On standard error: the winds whose state peaks at an edge of the band of ``modes``."""
+    at = ", ".join(f"{u:g}" for u in winds)
+    print(f"{command}: at {at} m/s the largest mode is at an edge of the {modes}-mode band, "
+          f"so the state leans on modes outside it; a wider band (--modes {modes + 4}) may "
+          "settle elsewhere (docs/lines.md §10)", file=sys.stderr)
 
 
 _LABELS = {"energy_balance_wave_impedance": "EBM, clamp by Z", "slowflow_rising":
@@ -125,6 +135,11 @@ def _sweep(args: argparse.Namespace) -> int:
     sweep = wind_sweep(line, args.wind_min, args.wind_max, args.points, modes=args.modes,
                        models=not args.energy_balance_only, rom=args.rom,
                        progress=sys.stderr.isatty(), workers=args.workers)
+    edges = sorted({u for key in ("slowflow_rising", "slowflow_falling", "rom") if key in sweep
+                    for u, edge in zip(sweep["wind_speed"], sweep[key]["band_edge"],
+                                       strict=True) if edge})
+    if edges:
+        _warn_band_edge("vivgym line sweep", edges, args.modes)
     if args.plot:
         plot_sweeps(Path(args.plot), {Path(args.config).stem: sweep}, line.diameter)
     if args.json:

@@ -80,6 +80,13 @@ class LineResponse:
         """The mode number with the largest modal amplitude."""
         return int(self.model.line_modes[int(np.argmax(np.abs(self.y)))])
 
+    @property
+    def band_edge(self) -> bool:
+        """The largest mode is the band's first or last (of three or more): the state leans
+        on modes the band leaves out, and a wider band (``--modes``) may settle elsewhere."""
+        modes = self.model.line_modes
+        return len(modes) >= 3 and self.dominant_mode in (int(modes[0]), int(modes[-1]))
+
     def summary(self) -> dict[str, Any]:
         """The JSON of ``vivgym line simulate`` (SI units)."""
         line = self.model.line
@@ -91,7 +98,7 @@ class LineResponse:
         return {"y_max_m": self.y_max_m, "y_max_over_d": self.y_max_m / line.diameter,
                 "frequency_hz": self.frequency_hz, "dominant_mode": self.dominant_mode,
                 "yb_m": yb, "stress_pa": stress, "steady": bool(self.steady),
-                "single_frequency": bool(self.coherent),
+                "single_frequency": bool(self.coherent), "band_edge": self.band_edge,
                 "wind_speed_m_s": self.model.wind_speed,
                 "modes": self.model.line_modes.tolist(),
                 "modal_antinode_m": (2.0 * math.sqrt(2.0) * np.abs(self.y)
