@@ -404,7 +404,7 @@ def steady_state(model: SlowFlowModel, z0: NDArray, *, follow: bool = False,
             if ok and stable:
                 return SteadyState(root[:K], root[K:], nu, True, True, t)
         change = np.linalg.norm(peak - previous) / max(np.linalg.norm(peak), 1e-300)
-        if change <= 0.1:  # a relative periodic orbit near: sought, then confirmed
+        if change <= _SETTLING:  # a relative periodic orbit near: sought, then confirmed
             if (candidate is None and orbit_tries < _ORBIT_TRIES  # by the trajectory
                     and change <= _ORBIT_CHANGE * 0.5 ** orbit_tries):
                 orbit_tries += 1
@@ -415,8 +415,8 @@ def steady_state(model: SlowFlowModel, z0: NDArray, *, follow: bool = False,
                     return found
                 candidate, args, previous = None, model.arrays(), peak
                 continue  # lost: a window more, on the model it ended on
-        # retuned once the transient is over (within 10 % of the last window)
-        same = (retune is None or change > 0.1
+        # retuned once the transient is over
+        same = (retune is None or change > _SETTLING
                 or (new := retune(model, _peaks(z, peak, args, t, False))) is model)
         if same and change <= tol:
             return _peaks(z, peak, args, t, True)
@@ -428,6 +428,9 @@ def steady_state(model: SlowFlowModel, z0: NDArray, *, follow: bool = False,
 
 _NEWTON_TRIES = 4
 """Newton attempts per window of :func:`steady_state`'s integration."""
+_SETTLING = 0.1
+"""Change of the peaks between windows below which :func:`steady_state` takes the
+transient for over: it then seeks a relative periodic orbit and retunes the model."""
 _ORBIT_TRIES = 3
 """Attempts at a relative periodic orbit per :func:`steady_state`: at the first window
 within :data:`_ORBIT_CHANGE` of the last, then at windows twice, four times as close. An
