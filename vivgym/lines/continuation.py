@@ -45,8 +45,9 @@ def _follows(band: NDArray, previous: NDArray | None) -> bool:
     ``previous`` (``None`` at the first point): the band moved by at most one mode (all
     its modes but one shared; the same mode for ``K = 1``), so that the shedding frequency
     moved by about a mode spacing or less. Otherwise it starts from the seed: a state carried
-    over to a band that moved further would keep only its edge modes, which is no branch
-    (bands that shared one mode of nine gave the cable at rest)."""
+    over to a band that moved further keeps only its edge modes, which is no branch (a
+    9-mode state carried onto a band that shares one of its modes ends with the cable at
+    rest)."""
     if previous is None:
         return False
     return int(np.intersect1d(band, previous).size) >= max(len(band) - 1, 1)
