@@ -88,7 +88,8 @@ def test_an_orbit_is_followed_to_a_nearby_damping(beating, orbit) -> None:
     model = line_model(line, 1.0, 7, damping_ratio=1.01 * first_damping_ratio(line, 1.0),
                        numbers=band_modes(line, 1.0, 7))
     damper = line_slow_flow(model)
-    nearby = relative_periodic_orbit(damper, orbit.z, orbit.period, orbit.turn, near=orbit)
+    nearby = relative_periodic_orbit(damper, orbit.z, orbit.period, orbit.turn,
+                                     derivative=orbit.derivative)
     assert nearby is not None
     end, _ = settle(damper, nearby.z, nearby.period, rtol=1e-10)
     gap = np.max(np.abs(end * np.exp(-1j * nearby.turn) - nearby.z))

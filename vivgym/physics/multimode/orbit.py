@@ -84,14 +84,10 @@ class RelativePeriodicOrbit:
     exact: bool
 
 
-def _march(z: NDArray, args: tuple, h: float, steps: int, peak: NDArray) -> NDArray:
+def _march(z: NDArray, args: tuple, h: float, steps: int, peak: NDArray) -> None:
     """``steps`` Dormand–Prince steps of ``h`` from ``z`` (in place; ``_integrate`` with
-    no error control); raises ``peak[i]`` to the largest ``|z_i|`` met; returns ``f(z)`` at
-    the end."""
+    no error control); raises ``peak[i]`` to the largest ``|z_i|`` met."""
     _integrate(z, args, steps * h, h, 0.0, peak)
-    rate = np.empty_like(z)
-    _flow(z, args, rate, rhs_scratch(len(z) // 2, args[10]))
-    return rate
 
 
 _REFRESH = 0.8
@@ -141,15 +137,15 @@ def beat(model: SlowFlowModel, z: NDArray, longest: float = math.inf
 
 
 def relative_periodic_orbit(model: SlowFlowModel, z: NDArray, period: float, turn: float,
-                            *, near: RelativePeriodicOrbit | None = None,
+                            *, derivative: NDArray | None = None,
                             exact: bool = True, iterations: int = 30, tol: float = 1e-7
                             ) -> RelativePeriodicOrbit | None:
     """Newton–Picard (module docstring) from ``z = (A, B)`` with the guesses ``period`` and
-    ``turn``, or from ``near``, an orbit of a nearby model (a damping retuned, say); ``None``
-    unless it converges (relative step in ``A`` and change of ``B`` below ``tol``) within
-    ``iterations``.
+    ``turn`` (an orbit of a nearby model, a damping retuned say, gives all three and its
+    ``derivative``); ``None`` unless it converges (relative step in ``A`` and change of
+    ``B`` below ``tol``) within ``iterations``.
 
-    The map's derivative in ``A(0)`` is computed at the start (or taken from ``near``) and
+    The map's derivative in ``A(0)`` is computed at the start (or taken as ``derivative``) and
     again only when an iteration has not cut the residual by :data:`_REFRESH` (a chord
     method: the Picard half converges linearly anyway). A step moves ``A`` by at most 30 %
     and ``T`` by at most 10 %. Newton gives up once the residual has fallen by less than
@@ -158,30 +154,29 @@ def relative_periodic_orbit(model: SlowFlowModel, z: NDArray, period: float, tur
     ``exact``, the whole monodromy is then computed at the orbit, for its multipliers (one
     march for each real entry of ``z``); else they are left for :func:`floquet`."""
     args = model.arrays()
-    if near is not None:
-        z, period, turn = near.z, near.period, near.turn
     z = np.array(z, dtype=np.complex128)
     K = model.modes
     if not (np.all(np.isfinite(z)) and 0.0 < period < math.inf and np.any(z[:K] != 0.0)):
         return None
     ref = z[:K].copy()
-    rate = np.empty_like(z)
-    _flow(z, args, rate, rhs_scratch(K, args[10]))
+    rate, scratch = np.empty_like(z), rhs_scratch(K, args[10])
+    _flow(z, args, rate, scratch)
     pin = np.stack([_real(1j * ref), _real(rate[:K])])  # phase and time origin
     steps = math.ceil(period / _stable_step(model, z))
     n = 2 * K
     jac = np.zeros((n + 2, n + 2))
     jac[n:, :n] = pin
-    if near is not None:
-        jac[:n, :n] = near.derivative
+    if derivative is not None:
+        jac[:n, :n] = derivative
     first = last = math.inf
     derivatives = stalled = 0
     for count in range(iterations):
         rotate = np.exp(-1j * turn)
         end = z.copy()
-        f_end = _march(end, args, period / steps, steps, np.zeros(2 * K))
+        _march(end, args, period / steps, steps, np.zeros(2 * K))
         if not np.all(np.isfinite(end)):
             return None
+        _flow(end, args, rate, scratch)  # f at the end: the column of T
         residual = np.concatenate([_real(end[:K] * rotate - z[:K]),
                                    pin @ _real(z[:K] - ref)])
         size = float(np.linalg.norm(residual[:n]))
@@ -191,13 +186,13 @@ def relative_periodic_orbit(model: SlowFlowModel, z: NDArray, period: float, tur
         stalled = stalled + 1 if size > 0.9 * last else 0
         if size > 10.0 * first or stalled == 2:
             return None
-        if (count == 0 and near is None) or size > _REFRESH * last:
+        if (count == 0 and derivative is None) or size > _REFRESH * last:
             if derivatives == 3:
                 return None
             _derivative(jac, z, args, period / steps, steps, rotate, residual[:n])
             derivatives += 1
         last = size
-        jac[:n, n] = _real(f_end[:K] * rotate)
+        jac[:n, n] = _real(rate[:K] * rotate)
         jac[:n, n + 1] = _real(-1j * end[:K] * rotate)
         try:
             delta = np.linalg.solve(jac, -residual)

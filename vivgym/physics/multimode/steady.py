@@ -478,7 +478,7 @@ def _orbit_state(at: SlowFlowModel, orbit: RelativePeriodicOrbit, model: SlowFlo
     for _ in range(_ORBIT_RETUNES):
         if model is not at:
             orbit = relative_periodic_orbit(model, orbit.z, orbit.period, orbit.turn,
-                                            near=orbit, exact=False)
+                                            derivative=orbit.derivative, exact=False)
             if orbit is None:
                 return None, model
             at = model
