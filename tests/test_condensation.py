@@ -319,3 +319,28 @@ def test_a_multi_frequency_state_sees_the_dampers_at_its_modes_frequencies() -> 
                            2.0 / flow.slowest_decay_rate)
     strong = np.abs(state.a) >= 0.1 * np.max(np.abs(state.a))
     assert np.max(np.abs(rates[:7] - at)[strong]) <= 2 * _RATE_TOL * model.params.omega_s
+
+
+def test_mode_frequencies_that_would_make_the_cable_grow_fall_back_to_one() -> None:
+    """Columns of the dampers' term at different frequencies need not be passive: with each
+    mode's column at its own natural frequency the cable's linear flow of the 7-mode band at
+    4 m/s grows with no wind (slowest rate below zero). ``_at_mode_frequencies`` then takes
+    every column at the largest mode's frequency, and the flow decays; rates a quarter as
+    far apart keep a column per mode. ``steady_state`` refuses a flow that does not decay."""
+    from vivgym.lines.simulate import _at_mode_frequencies
+    from vivgym.physics.multimode.steady import steady_state
+
+    model = line_model(load_line("drake_300m_damper"), 4.0, 7, damping_ratio=4e-4,
+                       condensed=True)
+    omega_s = model.params.omega_s
+    natural = np.diag(line_slow_flow(model).linear).imag
+    amplitudes = np.array([0.1, 0.2, 0.5, 1.0, 0.4, 0.2, 0.1])
+    growing = line_slow_flow(model.with_damper_frequency(omega_s + natural))
+    assert growing.slowest_decay_rate < 0.0
+    with pytest.raises(ValueError, match="model: the cable's linear flow must decay"):
+        steady_state(growing, np.full(14, 1e-3 + 0j))
+    one = _at_mode_frequencies(model, natural, amplitudes)
+    assert one.damper_frequency == pytest.approx(omega_s + natural[3], rel=1e-15)
+    assert line_slow_flow(one).slowest_decay_rate > 0.0
+    mild = _at_mode_frequencies(model, 0.25 * natural, amplitudes)
+    assert np.allclose(mild.damper_frequency, omega_s + 0.25 * natural, rtol=1e-15)

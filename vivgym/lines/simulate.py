@@ -132,7 +132,8 @@ def slowflow_response(model: LineModel, start: NDArray | None = None, *, follow:
     times of the band are integrated, with the model changed by ``retune`` on the way
     (:func:`~vivgym.physics.multimode.steady.steady_state`). A condensed model's dampers are
     then re-evaluated at the steady state's frequency, or at each mode's for a
-    multi-frequency state, and it settles again until they agree (at most
+    multi-frequency state (all at the largest mode's where the modes' own frequencies would
+    make the cable's linear flow grow), and it settles again until they agree (at most
     :data:`_FREQUENCY_ITERATIONS` passes; a ``RuntimeWarning`` says when they run out). The
     response belongs to the last model."""
     flow = line_slow_flow(model)
@@ -213,9 +214,15 @@ def _at_mode_frequencies(model: LineModel, rates: NDArray, amplitudes: NDArray) 
     its own (its phase slips between what its neighbours force): it takes the largest
     mode's, and it is left out of the test."""
     rates = np.asarray(rates, dtype=float)
+    main = int(np.argmax(amplitudes))
     strong = amplitudes >= 0.1 * np.max(amplitudes)
-    rates = np.where(strong, rates, rates[int(np.argmax(amplitudes))])
-    return _at(model, model.params.omega_s + rates, _RATE_TOL, strong)
+    rates = np.where(strong, rates, rates[main])
+    new = _at(model, model.params.omega_s + rates, _RATE_TOL, strong)
+    if new is not model and not line_slow_flow(new).slowest_decay_rate > 0.0:
+        # columns at different frequencies need not be passive: one of the cable's linear
+        # modes could then grow with no wind. All at the largest mode's, as the ROM takes them.
+        new = _at(model, model.params.omega_s + rates[main], _RATE_TOL)
+    return new
 
 
 def _at(model: LineModel, target: float | NDArray, tol: float,

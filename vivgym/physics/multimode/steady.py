@@ -351,7 +351,8 @@ def steady_state(model: SlowFlowModel, z0: NDArray, *, follow: bool = False,
     Parameters
     ----------
     model : SlowFlowModel
-        The flow.
+        The flow; its cable's linear flow must decay (``ValueError`` otherwise: the windows
+        are its decay times).
     z0 : ndarray, shape (2K,), complex
         Start: a seed, or (``follow``) the previous state of a sweep; not all zero when the
         wake is on (``ValueError``: the flow would stay at rest and call it steady).
@@ -375,6 +376,9 @@ def steady_state(model: SlowFlowModel, z0: NDArray, *, follow: bool = False,
     K = model.modes
     args = model.arrays()
     decay = model.slowest_decay_rate
+    if not decay > 0.0:
+        raise ValueError(f"model: the cable's linear flow must decay (its slowest rate is "
+                         f"{decay:.3g}); the windows of the integration are its decay times")
     max_time = 200.0 / decay if max_time is None else float(max_time)
     z = np.asarray(z0, dtype=np.complex128)
     if model.wake and not np.any(z != 0.0):
