@@ -260,14 +260,17 @@ def test_an_unconverged_damper_frequency_is_reported(monkeypatch: pytest.MonkeyP
                                                       ) -> None:
     """At 4 m/s the response moves about a mode spacing from where the dampers start: one
     pass does not bring them to its frequency, and ``slowflow_response`` says so rather
-    than returning the state as if it had."""
+    than returning the state as if it had. (Seeded with every mode alike, the first
+    settling ends on the relative equilibrium; from the default seed it ends on several
+    frequencies first.)"""
     from vivgym.lines import simulate
 
     model = line_model(load_line("drake_300m_damper"), 4.0, 7, damping_ratio=4e-4,
                        condensed=True)
     monkeypatch.setattr(simulate, "_FREQUENCY_ITERATIONS", 1)
+    start = np.concatenate(simulate._seed(model, others=1.0))
     with pytest.warns(RuntimeWarning, match="did not converge in 1 pass at 4.0 m/s"):
-        response, state = simulate.slowflow_response(model)
+        response, state = simulate.slowflow_response(model, start)
     assert state.steady
     omega = response.model.params.omega_s + state.nu
     assert abs(response.model.damper_frequency / omega - 1) > simulate._FREQUENCY_TOL

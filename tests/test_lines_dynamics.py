@@ -18,6 +18,7 @@ from vivgym.lines.simulate import (
     _crossing_frequency,
     _model_omegas,
     _seed,
+    first_damping_ratio,
     line_slow_flow,
     rom_response,
     rom_state,
@@ -59,6 +60,20 @@ def test_lock_in_peak_follows_griffin_over_two_decades(drake) -> None:
     assert np.all((ratio >= 0.5) & (ratio <= 2.0)), ratio
     # and the model falls with S_G, as the curve does
     assert np.all(np.diff(ratio * griffin_amplitude(s_g)) < 0.0)
+
+
+def test_the_flow_from_the_seed_is_integrated_even_with_one_stable_single_mode_state(drake
+                                                                                    ) -> None:
+    # 3.75 m/s (lock-in mode 122) at the first guess of the damping ratio: of the band's
+    # single-frequency states only mode 120's is stable, yet the flow from the seed ends on
+    # modes 122 and 123 beating; a shortcut to the only stable single-mode state would miss it
+    model = line_model(drake, 3.75, 7, damping_ratio=first_damping_ratio(drake, 3.75))
+    flow = line_slow_flow(model)
+    found = single_mode_states(flow)
+    assert [int(model.basis.modes[np.argmax(np.abs(z[:7]))]) for z, _ in found] == [120]
+    state = steady_state(flow, np.concatenate(_seed(model)))
+    assert state.steady and not state.coherent
+    assert list(model.basis.modes[np.argsort(np.abs(state.a))[-2:]]) == [123, 122]
 
 
 def test_relative_equilibrium_solves_the_flow(drake) -> None:
@@ -311,14 +326,25 @@ def test_a_band_over_the_branch_width_moves_the_clamp_as_the_reflected_wave() ->
     assert out[11][0] < 0.02 * out[7][0]
 
 
-def test_a_state_at_the_band_edge_is_flagged(tmp_path, capsys: pytest.CaptureFixture[str]
-                                             ) -> None:
-    # Hawk at 400 m and 25 % RTS, 4 m/s (lock-in mode 197): from rest the 7-mode band
+def test_a_state_at_the_band_edge_is_flagged(tmp_path, monkeypatch: pytest.MonkeyPatch,
+                                             capsys: pytest.CaptureFixture[str]) -> None:
+    # Hawk at 400 m and 25 % RTS, 4 m/s (lock-in mode 197). From the seed every band locks
+    # in mode 197 near the energy balance. Seeded with every mode alike, the 7-mode band
     # 194-200 ends with its two edge modes moving and the five inside it at rest, a tenth
-    # of the energy balance; 11 modes lock in mode 197 near the energy balance
+    # of the energy balance, and says so; 11 modes lock in mode 197 from that seed too
+    from vivgym.lines import simulate
+
     path = tmp_path / "hawk.yaml"
     path.write_text("conductor: {catalog: hawk}\nspan: 400.0\ntension: {fraction_rts: 0.25}\n"
                     "wind: {speed: 4.0}\n")
+    main(["line", "ebm", str(path), "--json"])
+    ebm = json.loads(capsys.readouterr().out)
+    main(["line", "simulate", str(path), "--json"])
+    captured = capsys.readouterr()
+    seeded = json.loads(captured.out)
+    assert not seeded["band_edge"] and seeded["dominant_mode"] == 197 and not captured.err
+    assert seeded["y_max_m"] == pytest.approx(ebm["y_max_m"], rel=0.2)
+    monkeypatch.setattr(simulate, "SEED_OTHERS", 1.0)
     main(["line", "simulate", str(path), "--json"])
     captured = capsys.readouterr()
     narrow = json.loads(captured.out)
@@ -328,7 +354,5 @@ def test_a_state_at_the_band_edge_is_flagged(tmp_path, capsys: pytest.CaptureFix
     captured = capsys.readouterr()
     wide = json.loads(captured.out)
     assert not wide["band_edge"] and wide["dominant_mode"] == 197 and not captured.err
-    main(["line", "ebm", str(path), "--json"])
-    ebm = json.loads(capsys.readouterr().out)
     assert narrow["y_max_m"] < 0.2 * ebm["y_max_m"]
     assert wide["y_max_m"] == pytest.approx(ebm["y_max_m"], rel=0.1)

@@ -16,13 +16,13 @@ from vivgym.physics.multimode.steady import settle, steady_state
 @pytest.fixture(scope="module")
 def beating():
     """Bare Drake at 300 m and 1 m/s, its damping ratio fixed: modes 2 and 3 of the band
-    beat. The flow, the seed and the state 8 decay times on from it (at 6, Newton gives up:
-    still too far from the orbit)."""
+    beat. The flow, the seed with every mode alike and the state 8 decay times on from it
+    (at 6, Newton gives up: still too far from the orbit)."""
     line = load_line("drake_300m")
     model = line_model(line, 1.0, 7, damping_ratio=first_damping_ratio(line, 1.0),
                        numbers=band_modes(line, 1.0, 7))
     flow = line_slow_flow(model)
-    seed = np.concatenate(_seed(model))
+    seed = np.concatenate(_seed(model, others=1.0))
     z, _ = settle(flow, seed, 8.0 / flow.slowest_decay_rate)
     return flow, seed, z
 

@@ -123,7 +123,7 @@ def _run_multimode(args: argparse.Namespace) -> int:
     for label, key in ((f"every single-frequency state by Newton ({r['slowflow_stable_states']} "
                         "stable)", "slowflow_states_s"),
                        ("from 5 m/s at 5.05 m/s (a sweep's step)", "slowflow_follow_s"),
-                       ("from rest (the stable states compete)", "slowflow_steady_s")):
+                       ("from rest (integrated from the seed)", "slowflow_steady_s")):
         print(f"    {label:<50} {1e3 * r[key]:8.1f} ms")
     return 0
 

@@ -32,7 +32,8 @@ def bench_multimode(*, batch_size: int = 256, periods: float = 200.0, modes: int
     state by Newton from each mode's free wake
     (:func:`~vivgym.physics.multimode.steady.single_mode_states`), the state at 5.05 m/s by
     Newton from the one at 5 m/s (a sweep's step), and the state reached from the seed of
-    :mod:`vivgym.lines.simulate` (the stable states compete: integrated)."""
+    :mod:`vivgym.lines.simulate` (integrated until Newton from the trajectory finds a
+    stable state near it)."""
     from vivgym.bench import BENCH_CONFIG
     from vivgym.config import load_parameter_set
     from vivgym.lines.config import load_line

@@ -1,8 +1,12 @@
 """Steady aeolian vibration of a real line by the multi-mode slow flow or the ROM.
 
-Both start from the same seed: the cable at rest and a small wake, ``1 %`` of the free
-Van der Pol amplitude in every mode of the band with a common phase, so that no mode is
-favoured; the modes' own growth decides which wins. A sweep passes each steady state on to the
+Both start from the same seed: the cable at rest and a small wake with a common phase,
+``1 %`` of the free Van der Pol amplitude in the band's mode nearest the shedding frequency
+(the mode ``vivgym line lockin`` names on a bare span) and half that in each other mode. The
+seed leans towards the mode the energy balance assumes, and the flow says whether its lock-in
+holds or which mode takes over. Seeded alike, the modes race (their linear growth rates are
+the wake's own and differ by less than 1e-4) and the winner can change with the band's
+width (``docs/lines.md`` §10). A sweep passes each steady state on to the
 next wind speed (the hysteresis of a slowly changing wind).
 
 Physical outputs (SI): the antinode amplitude ``y_max`` (zero to peak, the largest ``|W(x)|``
@@ -25,7 +29,7 @@ from numpy.typing import NDArray
 
 from vivgym.lines.config import Line
 from vivgym.lines.model import LineModel, equivalent_damping_ratio, line_model
-from vivgym.lines.modes import tension_parameter
+from vivgym.lines.modes import shedding_frequency, tension_parameter
 from vivgym.lines.stress import bending_amplitude, poffenberger_swart
 from vivgym.physics.multimode.condensation import condensed_slow_flow, matched_rom_parameters
 from vivgym.physics.multimode.equations import MultiModeParameters
@@ -39,7 +43,10 @@ __all__ = ["BACKENDS", "LineResponse", "first_damping_ratio", "for_rom", "rom_mo
 
 BACKENDS = ("slowflow", "rom")
 SEED = 0.01
-"""Initial wake amplitude in every mode, as a fraction of the free Van der Pol amplitude."""
+"""Initial wake amplitude in the band's mode nearest the shedding frequency, as a fraction of
+the free Van der Pol amplitude."""
+SEED_OTHERS = 0.5
+"""Initial wake amplitude in the band's other modes, as a fraction of that mode's."""
 
 
 @dataclass(frozen=True)
@@ -111,11 +118,18 @@ def _grid(model: LineModel) -> NDArray[np.float64]:
     return model.basis.sampled
 
 
-def _seed(model: LineModel) -> tuple[NDArray, NDArray]:
+def _seed(model: LineModel, others: float | None = None) -> tuple[NDArray, NDArray]:
+    """The seed ``(A, B)`` of the module docstring: the cable at rest, the wake led by the
+    band's mode nearest the shedding frequency, the other modes at ``others`` of it
+    (default :data:`SEED_OTHERS`; ``1``: every mode alike)."""
+    others = SEED_OTHERS if others is None else others
     p = model.params
     K = p.modes
     free = p.C_L0 * math.sqrt(1.0 / np.max(np.einsum("iiii->i", p.quartic)))
-    return np.zeros(K, dtype=complex), np.full(K, 0.5 * SEED * free, dtype=complex)
+    wake = np.full(K, 0.5 * SEED * others * free, dtype=complex)
+    f_s = shedding_frequency(model.line, model.wind_speed)
+    wake[np.argmin(np.abs(model.frequencies_hz - f_s))] = 0.5 * SEED * free
+    return np.zeros(K, dtype=complex), wake
 
 
 Retune = Callable[[LineModel, SlowFlowModel, SteadyState], LineModel]

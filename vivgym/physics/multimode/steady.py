@@ -389,11 +389,6 @@ def steady_state(model: SlowFlowModel, z0: NDArray, *, follow: bool = False,
         root, nu, ok, stable = relative_equilibrium(model, z)
         if ok and stable:
             return SteadyState(root[:K], root[K:], nu, True, True, 0.0)
-    else:
-        found = single_mode_states(model)
-        if len(found) == 1:
-            root, nu = found[0]
-            return SteadyState(root[:K], root[K:], nu, True, True, 0.0)
     t, h = 0.0, None
     window = 2.0 / decay
     orbit_tries, candidate = 0, None
