@@ -13,7 +13,12 @@ from vivgym.cli.main import main
 from vivgym.lines import load_line, lock_in
 from vivgym.lines.continuation import carry_over, slowflow_sweep
 from vivgym.lines.griffin import griffin_amplitude, mass_damping_unit, peak_amplitude
-from vivgym.lines.model import equivalent_damping_ratio, free_wake_frequency_ratio, line_model
+from vivgym.lines.model import (
+    band_modes,
+    equivalent_damping_ratio,
+    free_wake_frequency_ratio,
+    line_model,
+)
 from vivgym.lines.simulate import (
     _crossing_frequency,
     _model_omegas,
@@ -150,6 +155,24 @@ def test_a_sweep_follows_only_a_band_moved_by_one_mode(drake, monkeypatch) -> No
     assert calls == [(5.0, False), (5.03, True), (5.09, False)]
     assert all(abs(r.dominant_mode - lock_in(drake, r.model.wind_speed)["mode"]) <= 1
                and r.y_max_m > 0.03 * drake.diameter for r in out)
+
+
+def test_a_damped_sweep_runs_on_the_band_line_simulate_takes(monkeypatch) -> None:
+    # with dampers the model is the condensed sine band: the sweep's band is the sine modes
+    # nearest the shedding frequency (lock-in mode 97 in the middle at 3 m/s), not the
+    # coupled modes counted with the damper's, two more below 21 Hz
+    from vivgym.lines.continuation import seeded_points
+    from vivgym.lines.simulate import response_band
+
+    line = load_line("drake_300m_damper")
+    assert list(response_band(line, 3.0, 7)) == list(range(94, 101))
+    assert list(band_modes(line, 3.0, 7)) == list(range(96, 103))
+    calls = _count_solves(monkeypatch)
+    point, _ = seeded_points(line, [3.0], 3)[3.0]
+    alone, _ = settled_response(line, 3.0, 3)
+    assert calls == [(3.0, False)]
+    assert list(point.model.basis.modes) == list(alone.model.basis.modes) == [96, 97, 98]
+    assert point.y_max_m == alone.y_max_m
 
 
 def test_bands_follow_when_all_but_one_mode_is_shared() -> None:

@@ -19,8 +19,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from vivgym.lines.config import Line
-from vivgym.lines.model import band_modes
-from vivgym.lines.simulate import LineResponse, settled_response
+from vivgym.lines.simulate import LineResponse, response_band, settled_response
 from vivgym.physics.multimode.steady import SteadyState
 
 __all__ = ["carry_over", "seeded_points", "slowflow_sweep", "sweep_rows"]
@@ -64,7 +63,7 @@ def _held(state: NDArray | None, band: NDArray | None) -> int | None:
 def _starts_anew(line: Line, winds: NDArray, modes: int) -> list[float]:
     """The winds at which a sweep in either direction starts from the seed (:func:`_follows`
     false coming from either neighbour, or no neighbour)."""
-    bands = [band_modes(line, float(u), modes) for u in winds]
+    bands = [response_band(line, float(u), modes) for u in winds]
     last = len(winds) - 1
     return [float(u) for i, u in enumerate(winds)
             if not _follows(bands[i], bands[i - 1] if i > 0 else None)
@@ -74,7 +73,7 @@ def _starts_anew(line: Line, winds: NDArray, modes: int) -> list[float]:
 def _seeded_point(job: tuple[Line, float, int, float]) -> tuple[LineResponse, SteadyState]:
     line, u, modes, decays = job
     return settled_response(line, u, modes, decays=decays,
-                            numbers=band_modes(line, u, modes))
+                            numbers=response_band(line, u, modes))
 
 
 def seeded_points(line: Line, winds: NDArray, modes: int = 7, decays: float = 40.0,
@@ -118,7 +117,7 @@ def slowflow_sweep(line: Line, winds: NDArray, modes: int = 7, decays: float = 4
     for i, u in enumerate(np.asarray(winds, dtype=float)):
         if report is not None:
             report(i, float(u))
-        new_modes = band_modes(line, float(u), modes)
+        new_modes = response_band(line, float(u), modes)
         if not (_follows(new_modes, previous_modes) and _held(state, previous_modes) in new_modes):
             if float(u) not in seeded:
                 seeded[float(u)] = settled_response(line, float(u), modes, decays=decays,

@@ -28,7 +28,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from vivgym.lines.config import Line
-from vivgym.lines.model import LineModel, equivalent_damping_ratio, line_model
+from vivgym.lines.model import LineModel, band_modes, equivalent_damping_ratio, line_model
 from vivgym.lines.modes import shedding_frequency, tension_parameter
 from vivgym.lines.stress import bending_amplitude, poffenberger_swart
 from vivgym.physics.multimode.condensation import condensed_slow_flow, matched_rom_parameters
@@ -37,8 +37,8 @@ from vivgym.physics.multimode.lawson import MultiModeLawson
 from vivgym.physics.multimode.slowflow import SlowFlowModel, slow_flow_model
 from vivgym.physics.multimode.steady import SteadyState, envelope, phase_rates, steady_state
 
-__all__ = ["BACKENDS", "LineResponse", "first_damping_ratio", "for_rom", "rom_model",
-           "rom_response", "rom_state",
+__all__ = ["BACKENDS", "LineResponse", "first_damping_ratio", "for_rom", "response_band",
+           "rom_model", "rom_response", "rom_state",
            "settled_response", "simulate_line", "slowflow_response"]
 
 BACKENDS = ("slowflow", "rom")
@@ -411,6 +411,13 @@ def first_damping_ratio(line: Line, wind_speed: float | None = None) -> float:
     except ValueError:
         return 1e-3
     return equivalent_damping_ratio(line, balance["y_max_m"], balance["frequency_hz"])
+
+
+def response_band(line: Line, wind_speed: float, modes: int) -> NDArray[np.int64]:
+    """The band :func:`settled_response` takes without ``numbers``: the ``modes`` sine modes
+    nearest the shedding frequency when the line has dampers (its model is condensed), else
+    its coupled modes (:func:`~vivgym.lines.model.band_modes`)."""
+    return band_modes(line, wind_speed, modes, dampers=not line.dampers)
 
 
 def settled_response(line: Line, wind_speed: float | None = None, modes: int = 7,
