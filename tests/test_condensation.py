@@ -342,8 +342,11 @@ def test_mode_frequencies_that_would_make_the_cable_grow_fall_back_to_one() -> N
     assert growing.slowest_decay_rate < 0.0
     with pytest.raises(ValueError, match="model: the cable's linear flow must decay"):
         steady_state(growing, np.full(14, 1e-3 + 0j))
-    one = _at_mode_frequencies(model, natural, amplitudes)
+    one, flow = _at_mode_frequencies(model, natural, amplitudes)
     assert one.damper_frequency == pytest.approx(omega_s + natural[3], rel=1e-15)
     assert line_slow_flow(one).slowest_decay_rate > 0.0
-    mild = _at_mode_frequencies(model, 0.25 * natural, amplitudes)
+    assert np.array_equal(flow.linear, line_slow_flow(one).linear)  # built once, returned
+    mild, _ = _at_mode_frequencies(model, 0.25 * natural, amplitudes)
     assert np.allclose(mild.damper_frequency, omega_s + 0.25 * natural, rtol=1e-15)
+    same, none = _at_mode_frequencies(mild, 0.25 * natural, amplitudes)
+    assert same is mild and none is None

@@ -72,8 +72,7 @@ def _starts_anew(line: Line, winds: NDArray, modes: int) -> list[float]:
 
 def _seeded_point(job: tuple[Line, float, int, float]) -> tuple[LineResponse, SteadyState]:
     line, u, modes, decays = job
-    return settled_response(line, u, modes, decays=decays,
-                            numbers=response_band(line, u, modes))
+    return settled_response(line, u, modes, decays=decays)
 
 
 def seeded_points(line: Line, winds: NDArray, modes: int = 7, decays: float = 40.0,

@@ -168,14 +168,15 @@ def slowflow_response(model: LineModel, start: NDArray | None = None, *, follow:
         if not state.steady:  # frequency of its relative equilibrium, or of each mode
             break
         if state.coherent:
-            new = _at_response_frequency(current["model"], state.nu)
+            new, built = _at_response_frequency(current["model"], state.nu), None
         elif not current["model"].condensed or current["model"].matched:
             break
         else:
             flow = current["flow"]
             rates, _ = phase_rates(flow, np.concatenate([state.a, state.b]),
                                    _RATE_WINDOW / flow.slowest_decay_rate)
-            new = _at_mode_frequencies(current["model"], rates[:flow.modes], np.abs(state.a))
+            new, built = _at_mode_frequencies(current["model"], rates[:flow.modes],
+                                              np.abs(state.a))
         if new is current["model"]:
             break
         if passes == _FREQUENCY_ITERATIONS:
@@ -185,7 +186,8 @@ def slowflow_response(model: LineModel, start: NDArray | None = None, *, follow:
                           "pass's, its dampers at the frequencies of the state before it",
                           RuntimeWarning, stacklevel=2)
             break
-        current["model"], current["flow"] = new, line_slow_flow(new)
+        current["model"] = new
+        current["flow"] = line_slow_flow(new) if built is None else built
         state = steady_state(current["flow"], np.concatenate([state.a, state.b]), follow=True,
                              max_time=decays / slowest, retune=tuning)
     model, flow = current["model"], current["flow"]
@@ -220,23 +222,29 @@ def _at_response_frequency(model: LineModel, nu: float) -> LineModel:
     return _at(model, model.params.omega_s + nu, _FREQUENCY_TOL)
 
 
-def _at_mode_frequencies(model: LineModel, rates: NDArray, amplitudes: NDArray) -> LineModel:
+def _at_mode_frequencies(model: LineModel, rates: NDArray, amplitudes: NDArray
+                         ) -> tuple[LineModel, SlowFlowModel | None]:
     """A condensed ``model`` with each mode's column of the dampers' term at that mode's
-    frequency ``ω̄_s + ν_j`` (``rates``: the ``ν_j`` of a multi-frequency state), or
-    ``model`` itself when every one is within :data:`_RATE_TOL` of it already, or when it is
-    not condensed. A mode below a tenth of the largest ``amplitudes`` has no frequency of
-    its own (its phase slips between what its neighbours force): it takes the largest
-    mode's, and it is left out of the test."""
+    frequency ``ω̄_s + ν_j`` (``rates``: the ``ν_j`` of a multi-frequency state), with its
+    slow flow; or ``(model, None)`` when every one is within :data:`_RATE_TOL` of it
+    already, or when it is not condensed. A mode below a tenth of the largest
+    ``amplitudes`` has no frequency of its own (its phase slips between what its neighbours
+    force): it takes the largest mode's, and it is left out of the test. Columns at
+    different frequencies need not be passive: where the cable's linear flow would grow
+    with no wind, every column is taken at the largest mode's frequency, as the ROM takes
+    them."""
     rates = np.asarray(rates, dtype=float)
     main = int(np.argmax(amplitudes))
     strong = amplitudes >= 0.1 * np.max(amplitudes)
     rates = np.where(strong, rates, rates[main])
     new = _at(model, model.params.omega_s + rates, _RATE_TOL, strong)
-    if new is not model and not line_slow_flow(new).slowest_decay_rate > 0.0:
-        # columns at different frequencies need not be passive: one of the cable's linear
-        # modes could then grow with no wind. All at the largest mode's, as the ROM takes them.
+    if new is model:
+        return model, None
+    flow = line_slow_flow(new)
+    if not flow.slowest_decay_rate > 0.0:
         new = _at(model, model.params.omega_s + rates[main], _RATE_TOL)
-    return new
+        flow = None if new is model else line_slow_flow(new)
+    return new, flow
 
 
 def _at(model: LineModel, target: float | NDArray, tol: float,
@@ -440,9 +448,11 @@ def settled_response(line: Line, wind_speed: float | None = None, modes: int = 7
     guess (default :func:`first_damping_ratio`); ``decays`` bounds each settling;
     ``numbers`` gives the modes instead of the ``modes`` nearest the shedding frequency.
     """
+    u = line.wind_speed if wind_speed is None else wind_speed
     if damping_ratio is None and line.damping_ratio is None:
-        damping_ratio = first_damping_ratio(line, wind_speed)
-    model = line_model(line, wind_speed, modes, damping_ratio=damping_ratio, numbers=numbers,
+        damping_ratio = first_damping_ratio(line, u)
+    numbers = response_band(line, u, modes) if numbers is None else numbers
+    model = line_model(line, u, modes, damping_ratio=damping_ratio, numbers=numbers,
                        condensed=bool(line.dampers))
     if line.damping_ratio is not None:
         return slowflow_response(model, start, follow=follow, decays=decays)
