@@ -24,6 +24,7 @@ from vivgym.lines.simulate import (
     _model_omegas,
     _seed,
     first_damping_ratio,
+    for_rom,
     line_slow_flow,
     rom_response,
     rom_state,
@@ -243,6 +244,21 @@ def test_slow_flow_agrees_with_the_rom_on_both_sides_of_the_hysteresis(drake) ->
         assert rom.dominant_mode == branch.dominant_mode
         assert rom.y_max_m == pytest.approx(branch.y_max_m, rel=0.03)
         assert rom.frequency_hz == pytest.approx(branch.frequency_hz, rel=1e-4)
+
+
+def test_slow_flow_agrees_with_the_rom_on_two_beating_modes(drake) -> None:
+    # at 2 m/s the span settles from the seed on the lock-in mode and its upper neighbour,
+    # each at its own frequency; a long ROM run started on that state keeps both, with the
+    # same peak over the span (docs/lines.md section 10: within 3 % at 1-3.75 m/s)
+    slow, _ = settled_response(drake, 2.0, 7)
+    assert slow.steady and not slow.coherent
+    rom, _ = rom_response(for_rom(slow).model, rom_state(for_rom(slow)))
+    assert rom.steady and not rom.coherent
+    pair = [int(j) for j in np.argsort(np.abs(slow.y))[::-1][:2]]
+    assert [int(j) for j in np.argsort(np.abs(rom.y))[::-1][:2]] == pair
+    assert np.abs(slow.y[pair[1]]) > 0.3 * np.abs(slow.y[pair[0]])  # two modes, not one
+    assert slow.dominant_mode == lock_in(drake, 2.0)["mode"]
+    assert rom.y_max_m == pytest.approx(slow.y_max_m, rel=0.03)
 
 
 @pytest.mark.slow
