@@ -261,6 +261,29 @@ def test_slow_flow_agrees_with_the_rom_on_two_beating_modes(drake) -> None:
     assert rom.y_max_m == pytest.approx(slow.y_max_m, rel=0.03)
 
 
+def test_both_models_hold_both_states_where_the_seed_reaches_different_ones(drake) -> None:
+    # at 4 m/s mode 130 alone and modes 130 + 131 beating are both stable: from the seed
+    # the slow flow locks in mode 130, the ROM ends beating; each model, started on the
+    # other's state, stays on it with the same peak (docs/lines.md section 8)
+    locked, _ = settled_response(drake, 4.0, 7)
+    assert locked.steady and locked.coherent
+    model = for_rom(locked).model
+    beating, x = rom_response(model)
+    assert beating.steady and not beating.coherent
+    assert beating.y_max_m > 1.3 * locked.y_max_m
+    # the ROM on the slow flow's lock-in
+    held, _ = rom_response(model, rom_state(for_rom(locked)))
+    assert held.coherent and held.dominant_mode == locked.dominant_mode
+    assert held.y_max_m == pytest.approx(locked.y_max_m, rel=0.01)
+    # the slow flow on the ROM's beating: complex amplitudes at the phase origin
+    K = model.params.modes
+    omega = 2.0 * np.pi * model.time_unit * beating.frequency_hz
+    amplitudes = (x[0:4 * K:2] - 1j * x[1:4 * K:2] / omega) / 2.0
+    slow, _ = slowflow_response(locked.model, amplitudes)
+    assert slow.steady and not slow.coherent
+    assert slow.y_max_m == pytest.approx(beating.y_max_m, rel=0.01)
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("wind", [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0])
 def test_simulate_locks_in_the_lockin_mode_from_rest(drake, wind: float) -> None:
