@@ -229,6 +229,44 @@ def test_cli_ebm_json(capsys: pytest.CaptureFixture[str]) -> None:
     assert 1e-3 < data["y_max_m"] < 1e-2 and data["stress_pa"] > 0
 
 
+def test_a_conductor_given_by_its_numbers_takes_the_matching_stranding(
+        tmp_path, capsys: pytest.CaptureFixture[str]) -> None:
+    """The issue's own line file names Drake by its numbers, without its outer wires: the
+    stress takes Drake's outer wires (its D and m), says so on standard error, and agrees
+    with π d E sqrt(m/EI) f y_max within 1 %."""
+    path = tmp_path / "drake_by_numbers.yaml"
+    path.write_text("conductor: {diameter: 0.02814, mass: 1.628, ei: 44.0, ea: 3.9e7, "
+                    "rts: 140000}\nspan: 300.0\ntension: {newtons: 28000}\n"
+                    "wind: {speed: 3.0, strouhal: 0.2, air_density: 1.204}\ndampers: []\n")
+    line = load_line(path)
+    assert line.wire_source == "matched drake" and line.conductor == ""
+    assert (line.wire_diameter, line.wire_modulus) == (4.44e-3, E_ALUMINIUM)
+    assert main(["line", "ebm", str(path), "--json"]) == 0
+    out = capsys.readouterr()
+    data = json.loads(out.out)
+    assert "outer wires of the catalog's drake" in out.err
+    f, y = data["frequency_hz"], data["y_max_m"]
+    assert data["stress_pa"] == pytest.approx(
+        math.pi * 4.44e-3 * E_ALUMINIUM * math.sqrt(1.628 / 44.0) * f * y, rel=0.01)
+
+
+def test_only_a_conductor_of_a_catalog_entrys_size_takes_its_stranding() -> None:
+    from vivgym.lines.catalog import MATCH_DIAMETER, matching_conductor
+
+    for name, c in CONDUCTORS.items():
+        assert matching_conductor(c.diameter, c.mass).name == name
+        assert matching_conductor(c.diameter * (1 + 1.5 * MATCH_DIAMETER), c.mass) is None
+    given = line_from_dict({"conductor": {**DRAKE, "ei": 44.0, "wire_diameter": 4e-3},
+                            "span": 300.0, "tension": {"fraction_rts": 0.2}})
+    assert (given.wire_diameter, given.wire_source) == (4e-3, "line file")
+    other = line_from_dict({"conductor": {**DRAKE, "diameter": 0.025, "ei": 44.0},
+                            "span": 300.0, "tension": {"fraction_rts": 0.2}})
+    assert other.wire_diameter is None and other.wire_source == ""
+    from vivgym.lines.energy_balance import energy_balance
+
+    assert energy_balance(other)["stress_pa"] is None
+
+
 BASE = {"conductor": {"catalog": "drake"}, "span": 300.0, "tension": {"fraction_rts": 0.2}}
 
 

@@ -16,12 +16,22 @@ from vivgym.lines.modes import MAX_MODES
 __all__ = ["add_parser"]
 
 
-def _line(args: argparse.Namespace):
+def _line(args: argparse.Namespace, stress: bool = False):
+    """The line file ``args.config`` at ``args.wind``; with ``stress``, say on standard error
+    where the outer wires of a conductor given by its numbers were taken from."""
+    from vivgym.lines.catalog import MATCH_DIAMETER, MATCH_MASS
     from vivgym.lines.config import load_line
 
     line = load_line(args.config)
     if getattr(args, "wind", None) is not None:
         line = dataclasses.replace(line, wind_speed=args.wind)
+    if stress and line.wire_source.startswith("matched"):
+        name = line.wire_source.split()[-1]
+        print(f"vivgym line: {args.config}: conductor.wire_diameter not given; the stress uses "
+              f"the outer wires of the catalog's {name} ({1e3 * line.wire_diameter:.3g} mm, "
+              f"E = {line.wire_modulus / 1e9:.3g} GPa), whose diameter and mass match within "
+              f"{100 * MATCH_DIAMETER:g} % and {100 * MATCH_MASS:g} % (set "
+              "conductor.wire_diameter to override)", file=sys.stderr)
     return line
 
 
@@ -60,7 +70,7 @@ def _lockin(args: argparse.Namespace) -> int:
 def _ebm(args: argparse.Namespace) -> int:
     from vivgym.lines.energy_balance import energy_balance
 
-    line = _line(args)
+    line = _line(args, stress=True)
     result = energy_balance(line, clamp=args.clamp)
     if args.json:
         print_json({k: result[k] for k in ("y_max_m", "yb_m", "stress_pa", "frequency_hz")}
@@ -71,7 +81,7 @@ def _ebm(args: argparse.Namespace) -> int:
           f"(f = {result['frequency_hz']:.3f} Hz): y_max = {1e3 * result['y_max_m']:.3f} mm "
           f"({result['y_max_m'] / line.diameter:.3f} D), Y_b = {1e3 * result['yb_m']:.4f} mm, "
           + (f"σ_a = {stress / 1e6:.2f} MPa" if stress is not None else
-             "σ_a: needs conductor.wire_diameter"))
+             "σ_a: needs conductor.wire_diameter (the conductor matches no catalog entry)"))
     return 0
 
 
@@ -79,7 +89,7 @@ def _simulate(args: argparse.Namespace) -> int:
     from vivgym.cli.notice import notice_if_slow
     from vivgym.lines.simulate import simulate_line
 
-    line = _line(args)
+    line = _line(args, stress=True)
     with notice_if_slow("vivgym line simulate"):
         result = simulate_line(line, modes=args.modes, backend=args.backend)
     if result["band_edge"]:
@@ -93,7 +103,7 @@ def _simulate(args: argparse.Namespace) -> int:
           f"({result['y_max_over_d']:.3f} D) at {result['frequency_hz']:.3f} Hz, dominant "
           f"mode {result['dominant_mode']}, Y_b = {1e3 * result['yb_m']:.4f} mm, "
           + (f"σ_a = {stress / 1e6:.2f} MPa" if stress is not None else "σ_a: needs "
-             "conductor.wire_diameter")
+             "conductor.wire_diameter (the conductor matches no catalog entry)")
           + f", damping ratio {result['damping_ratio']:.3g}"
           + ("" if result["steady"] else " (NOT steady: the response still changes; see "
              "docs/lines.md §8)"))
@@ -131,7 +141,7 @@ def _sweep(args: argparse.Namespace) -> int:
     if args.wind_min > args.wind_max:
         raise ConfigError(f"--wind-min: must be <= --wind-max ({args.wind_max:g}), got "
                           f"{args.wind_min:g}")
-    line = _line(args)
+    line = _line(args, stress=True)
     sweep = wind_sweep(line, args.wind_min, args.wind_max, args.points, modes=args.modes,
                        models=not args.energy_balance_only, rom=args.rom,
                        progress=sys.stderr.isatty(), workers=args.workers)

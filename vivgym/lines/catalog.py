@@ -19,7 +19,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-__all__ = ["CONDUCTORS", "Conductor", "Layer", "conductor"]
+__all__ = ["CONDUCTORS", "MATCH_DIAMETER", "MATCH_MASS", "Conductor", "Layer", "conductor",
+           "matching_conductor"]
 
 E_ALUMINIUM = 68.9e9
 E_STEEL = 200.0e9
@@ -163,3 +164,26 @@ def conductor(name: str) -> Conductor:
     if key not in CONDUCTORS:
         raise KeyError(f"no conductor {name!r} in the catalog (have: {', '.join(CONDUCTORS)})")
     return CONDUCTORS[key]
+
+
+MATCH_DIAMETER, MATCH_MASS = 0.01, 0.02
+"""Relative tolerances on ``D`` and ``m`` within which a conductor given by its numbers is
+taken to be a catalog entry (:func:`matching_conductor`). The closest two entries, Drake and
+Condor, differ by 1.4 % in ``D`` and 7 % in ``m``."""
+
+
+def matching_conductor(diameter: float, mass: float) -> Conductor | None:
+    """The catalog entry whose published ``D`` [m] and ``m`` [kg/m] are within
+    :data:`MATCH_DIAMETER` and :data:`MATCH_MASS` of ``diameter`` and ``mass``, or ``None``.
+
+    A line file may give a conductor by its numbers alone; the Poffenberger–Swart stress
+    needs its outer wires, which such a file does not state. A conductor of the same overall
+    diameter and mass as a catalog entry has that entry's stranding.
+    """
+    found = [c for c in CONDUCTORS.values()
+             if abs(diameter / c.diameter - 1.0) <= MATCH_DIAMETER
+             and abs(mass / c.mass - 1.0) <= MATCH_MASS]
+    if not found:
+        return None
+    return min(found, key=lambda c: abs(diameter / c.diameter - 1.0)
+               + abs(mass / c.mass - 1.0))

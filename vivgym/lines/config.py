@@ -13,8 +13,10 @@ A line file (YAML, validated here; every key below, nothing else)::
            acceleration_coupling: 12.0, velocity_coupling: 0.2, drag_coefficient: 0.7}
 
 The conductor block may also give ``wire_diameter`` and ``wire_modulus`` (outer wires, for the
-bending stress; a catalog conductor has them). ``self_damping``: Noiseux's (1991) exponents by
-default and ``k = D[mm]/sqrt(m[kg/m]·RTS[kN])`` (:mod:`vivgym.lines.energy_balance`); an
+bending stress; a catalog conductor has them, and a conductor given by its numbers takes those
+of the catalog entry of the same ``D`` and ``m``,
+:func:`vivgym.lines.catalog.matching_conductor`). ``self_damping``: Noiseux's (1991) exponents
+by default and ``k = D[mm]/sqrt(m[kg/m]·RTS[kN])`` (:mod:`vivgym.lines.energy_balance`); an
 optional ``ratio`` fixes the dynamic models' modal damping ratio instead (by default they use
 the power law's equivalent viscous ratio at their own amplitude, :mod:`vivgym.lines.model`).
 ``wake``: the wake oscillator of the dynamic models (:mod:`vivgym.lines.model`; every key
@@ -34,7 +36,7 @@ from pathlib import Path
 from typing import Any
 
 from vivgym.errors import ConfigError
-from vivgym.lines.catalog import CONDUCTORS
+from vivgym.lines.catalog import CONDUCTORS, matching_conductor
 from vivgym.lines.dampers import parse_dampers
 from vivgym.validation import check_keys, check_mapping, check_number
 from vivgym.yamlio import load_yaml
@@ -92,6 +94,11 @@ class Line:
         Outer wires' diameter ``d`` [m] (the bending stress needs it).
     wire_modulus : float
         Outer wires' modulus ``E`` [Pa].
+    wire_source : str
+        Where ``wire_diameter`` and ``wire_modulus`` come from: ``"line file"``,
+        ``"catalog"`` (``conductor.catalog``), ``"matched NAME"`` (a conductor given by its
+        numbers whose ``D`` and ``m`` match catalog entry ``NAME``,
+        :func:`vivgym.lines.catalog.matching_conductor`) or ``""`` (none: no stress).
     self_damping : tuple
         ``(k, l, m, n)`` of the power law ``P_d = k y^l f^m / T^n`` [W/m; y in m, f in Hz,
         T in kN] (:mod:`vivgym.lines.energy_balance`).
@@ -123,6 +130,7 @@ class Line:
     conductor: str = ""
     wire_diameter: float | None = None
     wire_modulus: float = 68.9e9
+    wire_source: str = ""
     self_damping: tuple[float, float, float, float] = (0.0, 2.44, 5.63, 2.76)
     dampers: tuple = ()
     damping_ratio: float | None = None
@@ -151,7 +159,7 @@ def _conductor(block: object) -> dict[str, Any]:
         entry = CONDUCTORS[name]
         out.update(conductor=name, diameter=entry.diameter, mass=entry.mass,
                    ei=entry.ei_min, ea=entry.ea, rts=entry.rts, wire_diameter=entry.outer_wire,
-                   wire_modulus=entry.outer_modulus)
+                   wire_modulus=entry.outer_modulus, wire_source="catalog")
     missing = [k for k in numbers if k not in data and k not in out]
     if missing:
         raise ConfigError(f"conductor: missing {', '.join(missing)} (or give catalog: NAME)")
@@ -159,6 +167,13 @@ def _conductor(block: object) -> dict[str, Any]:
         value = data.get(name, out.get(name))
         low, high = LIMITS[f"conductor.{name}"]
         out[name] = check_number(value, f"conductor.{name}", low, high)
+    if "wire_diameter" in data:
+        out["wire_source"] = "line file"
+    elif not out["conductor"]:
+        match = matching_conductor(out["diameter"], out["mass"])
+        if match is not None:
+            out.update(wire_diameter=match.outer_wire, wire_modulus=match.outer_modulus,
+                       wire_source=f"matched {match.name}")
     for name in wire:
         if name in data:
             out[name] = check_number(data[name], f"conductor.{name}",
