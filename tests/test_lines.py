@@ -252,6 +252,7 @@ def test_a_conductor_given_by_its_numbers_takes_the_matching_stranding(
 
 def test_only_a_conductor_of_a_catalog_entrys_size_takes_its_stranding() -> None:
     from vivgym.lines.catalog import MATCH_DIAMETER, matching_conductor
+    from vivgym.lines.energy_balance import energy_balance
 
     for name, c in CONDUCTORS.items():
         assert matching_conductor(c.diameter, c.mass).name == name
@@ -262,8 +263,6 @@ def test_only_a_conductor_of_a_catalog_entrys_size_takes_its_stranding() -> None
     other = line_from_dict({"conductor": {**DRAKE, "diameter": 0.025, "ei": 44.0},
                             "span": 300.0, "tension": {"fraction_rts": 0.2}})
     assert other.wire_diameter is None and other.wire_source == ""
-    from vivgym.lines.energy_balance import energy_balance
-
     assert energy_balance(other)["stress_pa"] is None
 
 

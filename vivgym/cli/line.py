@@ -25,14 +25,21 @@ def _line(args: argparse.Namespace, stress: bool = False):
     line = load_line(args.config)
     if getattr(args, "wind", None) is not None:
         line = dataclasses.replace(line, wind_speed=args.wind)
-    if stress and line.wire_source.startswith("matched"):
-        name = line.wire_source.split()[-1]
+    if stress and line.wire_source.startswith("matched "):
+        name = line.wire_source.removeprefix("matched ")
         print(f"vivgym line: {args.config}: conductor.wire_diameter not given; the stress uses "
               f"the outer wires of the catalog's {name} ({1e3 * line.wire_diameter:.3g} mm, "
               f"E = {line.wire_modulus / 1e9:.3g} GPa), whose diameter and mass match within "
               f"{100 * MATCH_DIAMETER:g} % and {100 * MATCH_MASS:g} % (set "
               "conductor.wire_diameter to override)", file=sys.stderr)
     return line
+
+
+def _stress_text(stress: float | None) -> str:
+    """``σ_a`` for the text output, or what it needs (a conductor off the catalog)."""
+    if stress is None:
+        return "σ_a: needs conductor.wire_diameter (the conductor matches no catalog entry)"
+    return f"σ_a = {stress / 1e6:.2f} MPa"
 
 
 def _modes(args: argparse.Namespace) -> int:
@@ -76,12 +83,10 @@ def _ebm(args: argparse.Namespace) -> int:
         print_json({k: result[k] for k in ("y_max_m", "yb_m", "stress_pa", "frequency_hz")}
                    | {"wind_speed": line.wind_speed, "clamp": args.clamp}, indent=2)
         return 0
-    stress = result["stress_pa"]
     print(f"{args.config}: energy balance at {line.wind_speed:g} m/s "
           f"(f = {result['frequency_hz']:.3f} Hz): y_max = {1e3 * result['y_max_m']:.3f} mm "
           f"({result['y_max_m'] / line.diameter:.3f} D), Y_b = {1e3 * result['yb_m']:.4f} mm, "
-          + (f"σ_a = {stress / 1e6:.2f} MPa" if stress is not None else
-             "σ_a: needs conductor.wire_diameter (the conductor matches no catalog entry)"))
+          + _stress_text(result["stress_pa"]))
     return 0
 
 
@@ -97,13 +102,11 @@ def _simulate(args: argparse.Namespace) -> int:
     if args.json:
         print_json(result, indent=2)
         return 0
-    stress = result["stress_pa"]
     print(f"{args.config}: {args.backend} on modes {result['modes'][0]}–{result['modes'][-1]} "
           f"at {line.wind_speed:g} m/s: y_max = {1e3 * result['y_max_m']:.3f} mm "
           f"({result['y_max_over_d']:.3f} D) at {result['frequency_hz']:.3f} Hz, dominant "
           f"mode {result['dominant_mode']}, Y_b = {1e3 * result['yb_m']:.4f} mm, "
-          + (f"σ_a = {stress / 1e6:.2f} MPa" if stress is not None else "σ_a: needs "
-             "conductor.wire_diameter (the conductor matches no catalog entry)")
+          + _stress_text(result["stress_pa"])
           + f", damping ratio {result['damping_ratio']:.3g}"
           + ("" if result["steady"] else " (NOT steady: the response still changes; see "
              "docs/lines.md §8)"))

@@ -36,7 +36,7 @@ from pathlib import Path
 from typing import Any
 
 from vivgym.errors import ConfigError
-from vivgym.lines.catalog import CONDUCTORS, matching_conductor
+from vivgym.lines.catalog import CONDUCTORS, E_ALUMINIUM, matching_conductor
 from vivgym.lines.dampers import parse_dampers
 from vivgym.validation import check_keys, check_mapping, check_number
 from vivgym.yamlio import load_yaml
@@ -129,7 +129,7 @@ class Line:
     air_density: float = 1.204
     conductor: str = ""
     wire_diameter: float | None = None
-    wire_modulus: float = 68.9e9
+    wire_modulus: float = E_ALUMINIUM
     wire_source: str = ""
     self_damping: tuple[float, float, float, float] = (0.0, 2.44, 5.63, 2.76)
     dampers: tuple = ()
